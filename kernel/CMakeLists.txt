@@ -1,0 +1,26 @@
+# The plugin API: headers only, what an entity or terrain plugin compiles against.
+add_library(sixmat_plugin_api INTERFACE)
+add_library(sixmat::plugin_api ALIAS sixmat_plugin_api)
+target_include_directories(sixmat_plugin_api INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(sixmat_plugin_api INTERFACE Eigen3::Eigen Boost::headers)
+target_compile_definitions(sixmat_plugin_api INTERFACE BOOST_DLL_USE_STD_FS)
+target_compile_features(sixmat_plugin_api INTERFACE cxx_std_20)
+
+# The kernel: state, b, c, the static grid, the step, plugin loading, worlds.
+file(GLOB SIXMAT_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+add_library(sixmat_kernel STATIC ${SIXMAT_KERNEL_SOURCES})
+add_library(sixmat::kernel ALIAS sixmat_kernel)
+target_include_directories(sixmat_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(sixmat_kernel PUBLIC sixmat_plugin_api tomlplusplus::tomlplusplus
+  Threads::Threads ${CMAKE_DL_LIBS})
+target_compile_definitions(sixmat_kernel PUBLIC
+  SIXMAT_BUILD_PLUGIN_DIR="${SIXMAT_BUILD_PLUGIN_DIR}"
+  SIXMAT_PLUGIN_INSTALL_SUBDIR="${SIXMAT_PLUGIN_INSTALL_DIR}"
+  SIXMAT_VERSION="${PROJECT_VERSION}")
+if(SIXMAT_VALIDATE)
+  target_compile_definitions(sixmat_kernel PUBLIC SIXMAT_VALIDATE=1)
+endif()
+
+install(DIRECTORY include/sixmat DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,48 @@
+// Per-phase time of the step (design.md section 6.4), for run summaries.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+
+namespace sixmat {
+
+enum class Phase : int { React = 0, BroadPhase, Bonds, Contacts, Integrate, Remember, Output, kCount };
+
+inline const char* phase_name(Phase ph) {
+  constexpr std::array<const char*, static_cast<int>(Phase::kCount)> names = {
+      "R (react)", "broad phase", "B (bonds)", "C (contacts)", "integrate", "M (remember)", "output"};
+  return names[static_cast<int>(ph)];
+}
+
+struct Profile {
+  std::array<double, static_cast<int>(Phase::kCount)> seconds{};  // accumulated wall time
+  std::int64_t steps = 0;
+  std::int64_t pair_evaluations = 0;  // bond entries + contact candidates, summed over steps
+
+  void add(Phase ph, double s) { seconds[static_cast<int>(ph)] += s; }
+  double total() const {
+    double t = 0;
+    for (double s : seconds) t += s;
+    return t;
+  }
+};
+
+/// Times one phase into a profile.
+class PhaseTimer {
+ public:
+  PhaseTimer(Profile& profile, Phase phase)
+      : profile_(profile), phase_(phase), start_(std::chrono::steady_clock::now()) {}
+  ~PhaseTimer() {
+    profile_.add(phase_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+  }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  Profile& profile_;
+  Phase phase_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace sixmat

@@ -1,0 +1,132 @@
+#include "step.h"
+
+#include <cmath>
+#include <string>
+
+namespace sixmat {
+
+StepContext step_context(const World& world, int e) {
+  return StepContext(world.state.view(), world.layout.entities[e].block, &world.grid,
+                     world.step_count, world.settings.time_step);
+}
+
+namespace {
+
+MutableColumns own_columns(Eigen::Matrix3Xd& m, Block b) {
+  return MutableColumns(m.data() + 3 * static_cast<std::ptrdiff_t>(b.first), 3, b.count);
+}
+
+[[noreturn]] void fail_non_finite(const World& world, int g, const char* what) {
+  throw SimulationError("step " + std::to_string(world.step_count + 1) + ": " +
+                        world.layout.describe(g) + ": " + what + " is not finite");
+}
+
+}  // namespace
+
+void evaluate_reactions(World& world) {
+  State& st = world.state;
+  const int entities = static_cast<int>(world.layout.entities.size());
+  world.pool().parallel_for(entities, [&](int begin, int end) {
+    for (int e = begin; e < end; ++e) {
+      const EntitySlot& slot = world.layout.entities[e];
+      MutableColumns r = own_columns(st.r, slot.block);
+      r.setZero();
+      slot.entity->react(step_context(world, e), r);
+    }
+  }, 8);
+  for (int i = 0; i < st.moving; ++i) {
+    if (!std::isfinite(st.r(0, i)) || !std::isfinite(st.r(1, i)) || !std::isfinite(st.r(2, i))) {
+      fail_non_finite(world, i, "R (from the plugin's React)");
+    }
+  }
+}
+
+void evaluate_forces(World& world) {
+  State& st = world.state;
+  {
+    PhaseTimer t(world.profile, Phase::BroadPhase);
+    world.contacts.update(st, world.collisions, world.grid, world.pool());
+  }
+  {
+    PhaseTimer t(world.profile, Phase::Bonds);
+    world.pool().parallel_for(st.moving, [&](int b, int e) {
+      compute_bond_forces(world.bonds, st, b, e, st.bond);
+    }, 1024);
+  }
+  {
+    PhaseTimer t(world.profile, Phase::Contacts);
+    world.pool().parallel_for(st.moving, [&](int b, int e) {
+      compute_contact_forces(world.contacts, st, b, e, st.contact);
+    }, 1024);
+  }
+}
+
+void evaluate_memory(World& world) {
+  State& st = world.state;
+  st.m_next = st.m.leftCols(st.moving);
+  const int entities = static_cast<int>(world.layout.entities.size());
+  world.pool().parallel_for(entities, [&](int begin, int end) {
+    for (int e = begin; e < end; ++e) {
+      const EntitySlot& slot = world.layout.entities[e];
+      slot.entity->remember(step_context(world, e), own_columns(st.m_next, slot.block));
+    }
+  }, 8);
+  for (int i = 0; i < st.moving; ++i) {
+    if (!st.m_next.col(i).allFinite()) fail_non_finite(world, i, "memory (from the plugin's Remember)");
+  }
+}
+
+namespace {
+
+// v' = ((d v + B) + C) + R and p' = p + t v' for rows [begin, end), written
+// component by component so the rounding is the formula's.
+bool integrate_rows(State& st, double t, int begin, int end) {
+  bool finite = true;
+  for (int i = begin; i < end; ++i) {
+    const double d = st.d[i];
+    for (int a = 0; a < 3; ++a) {
+      const double v = ((d * st.v(a, i) + st.bond(a, i)) + st.contact(a, i)) + st.r(a, i);
+      const double p = st.p(a, i) + t * v;
+      st.v_next(a, i) = v;
+      st.p_next(a, i) = p;
+      finite = finite && std::isfinite(p) && std::isfinite(v);
+    }
+  }
+  return finite;
+}
+
+}  // namespace
+
+void step(World& world) {
+  State& st = world.state;
+  {
+    PhaseTimer t(world.profile, Phase::React);
+    evaluate_reactions(world);
+  }
+  evaluate_forces(world);
+  {
+    PhaseTimer t(world.profile, Phase::Integrate);
+    bool finite = integrate_rows(st, world.settings.time_step, 0, st.moving);
+    if (!finite) {
+      for (int i = 0; i < st.moving; ++i) {
+        if (!st.v_next.col(i).allFinite()) fail_non_finite(world, i, "velocity");
+        if (!st.p_next.col(i).allFinite()) fail_non_finite(world, i, "position");
+      }
+    }
+  }
+  {
+    PhaseTimer t(world.profile, Phase::Remember);
+    evaluate_memory(world);
+  }
+  st.commit();
+  ++world.step_count;
+  ++world.profile.steps;
+  world.profile.pair_evaluations +=
+      static_cast<std::int64_t>(world.bonds.entries() + world.contacts.entries());
+}
+
+void run(World& world, std::int64_t count) {
+  for (std::int64_t s = 0; s < count; ++s) step(world);
+}
+
+}  // namespace sixmat

@@ -1,0 +1,130 @@
+#include "world.h"
+
+#include <cmath>
+#include <limits>
+
+namespace sixmat {
+
+void World::set_threads(int threads) {
+  settings.threads = threads;
+  pool_ = std::make_unique<ThreadPool>(threads);
+}
+
+std::size_t World::bytes_per_static_particle() const {
+  const std::size_t statics = static_cast<std::size_t>(size() - moving());
+  if (statics == 0) return 0;
+  // Static columns of p, v, m, p0 and d, plus the grid's share.
+  return 4 * 3 * sizeof(double) + sizeof(double) + grid.bytes() / statics;
+}
+
+void WorldBuilder::add_entity(std::string name, std::string plugin, std::shared_ptr<Entity> entity,
+                              Placement placement) {
+  EntitySlot slot;
+  slot.name = std::move(name);
+  slot.plugin = std::move(plugin);
+  slot.entity = std::move(entity);
+  slot.placement = placement;
+  entities_.push_back(std::move(slot));
+}
+
+void WorldBuilder::add_terrain(std::string name, std::string plugin, std::shared_ptr<Terrain> terrain) {
+  TerrainSlot slot;
+  slot.name = std::move(name);
+  slot.plugin = std::move(plugin);
+  slot.terrain = std::move(terrain);
+  terrains_.push_back(std::move(slot));
+}
+
+namespace {
+
+void check_finite(const Eigen::Matrix3Xd& a, const std::string& what, const EntitySlot& slot) {
+  for (Eigen::Index i = 0; i < a.cols(); ++i) {
+    if (!a.col(i).allFinite()) {
+      throw std::invalid_argument("entity '" + slot.name + "' (plugin " + slot.plugin + ") particle " +
+                                  std::to_string(i) + ": initial " + what + " is not finite");
+    }
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<World> WorldBuilder::build(const WorldSettings& settings) const {
+  if (!(settings.time_step > 0.0) || !std::isfinite(settings.time_step)) {
+    throw std::invalid_argument("time step must be a positive finite number");
+  }
+  if (!(settings.skin > 0.0) || !std::isfinite(settings.skin)) {
+    throw std::invalid_argument("skin must be a positive finite number");
+  }
+  auto world = std::make_unique<World>(settings);
+  BlockLayout& layout = world->layout;
+  layout.entities = entities_;
+  layout.terrains = terrains_;
+  long long next = 0;
+  constexpr long long kMaxParticles = std::numeric_limits<std::int32_t>::max() / 4;
+  for (std::size_t e = 0; e < layout.entities.size(); ++e) {
+    EntitySlot& slot = layout.entities[e];
+    const int n = slot.entity->particle_count();
+    if (n <= 0) throw std::invalid_argument("entity '" + slot.name + "' has no particles");
+    slot.block = {static_cast<int>(next), n};
+    next += n;
+    if (next > kMaxParticles) throw std::invalid_argument("too many particles (limit " + std::to_string(kMaxParticles) + ")");
+  }
+  layout.moving = static_cast<int>(next);
+  for (TerrainSlot& slot : layout.terrains) {
+    const long long n = slot.terrain->particle_count();
+    if (n < 0 || next + n > kMaxParticles) {
+      throw std::invalid_argument("terrain '" + slot.name + "' has " + std::to_string(n) +
+                                  " particles; the limit is " + std::to_string(kMaxParticles));
+    }
+    slot.block = {static_cast<int>(next), static_cast<int>(n)};
+    next += n;
+  }
+  layout.total = static_cast<int>(next);
+  layout.owner.assign(layout.moving, 0);
+
+  State& st = world->state;
+  st.resize(layout.total, layout.moving);
+  for (std::size_t e = 0; e < layout.entities.size(); ++e) {
+    const EntitySlot& slot = layout.entities[e];
+    const int n = slot.block.count;
+    EntityInit init;
+    init.p0.setZero(3, n);
+    init.m0.setZero(3, n);
+    init.d.setZero(n);
+    init.memory_is_position.assign(n, 0);
+    slot.entity->initial_state(init);
+    if (init.p0.cols() != n || init.m0.cols() != n || init.d.size() != n ||
+        init.memory_is_position.size() != static_cast<std::size_t>(n)) {
+      throw std::invalid_argument("entity '" + slot.name + "' (plugin " + slot.plugin +
+                                  "): initial state has the wrong size");
+    }
+    check_finite(init.p0, "position", slot);
+    check_finite(init.m0, "memory", slot);
+    for (int i = 0; i < n; ++i) {
+      const int g = slot.block.global(i);
+      layout.owner[g] = static_cast<int>(e);
+      if (!std::isfinite(init.d[i])) {
+        throw std::invalid_argument("entity '" + slot.name + "' particle " + std::to_string(i) +
+                                    ": damping is not finite");
+      }
+      const Eigen::Vector3d placed = slot.placement.apply(init.p0.col(i));
+      st.p0.col(g) = placed;
+      st.p.col(g) = placed;
+      st.m.col(g) = init.memory_is_position[i] ? slot.placement.apply(init.m0.col(i))
+                                               : Eigen::Vector3d(init.m0.col(i));
+      st.d[g] = init.d[i];
+    }
+  }
+  for (const TerrainSlot& slot : layout.terrains) {
+    MutableColumns cols(st.p.data() + 3 * static_cast<std::size_t>(slot.block.first), 3, slot.block.count);
+    slot.terrain->positions(cols);
+    st.p0.middleCols(slot.block.first, slot.block.count) = cols;
+  }
+  world->bonds.build(st, layout);
+  world->collisions.build(st, layout, settings.collide_entities);
+  world->grid.build(st.p.data(), layout.moving, layout.total - layout.moving);
+  world->contacts.init(st, settings.skin);
+  return world;
+}
+
+}  // namespace sixmat

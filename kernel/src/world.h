@@ -1,0 +1,77 @@
+// A World: the six matrices of one scene (state, b as rows, c as rules and
+// candidates), its blocks and entities, and the static grid. Built by
+// WorldBuilder from entities and terrains; stepped by step.h.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "blocks.h"
+#include "bonds.h"
+#include "collision_rules.h"
+#include "contacts.h"
+#include "profile.h"
+#include "state.h"
+#include "terrain_grid.h"
+#include "thread_pool.h"
+
+namespace sixmat {
+
+struct WorldSettings {
+  double time_step = 0.01;      // t of the model
+  int threads = 1;              // 0 = every core
+  double skin = 1.0;            // Verlet skin of the contact candidate lists
+  bool collide_entities = true; // collisions between particles of different entities
+};
+
+/// A runtime failure that names where it happened (exit status 1).
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class World {
+ public:
+  State state;
+  BlockLayout layout;
+  BondRows bonds;
+  CollisionRules collisions;
+  TerrainGrid grid;
+  ContactCandidates contacts;
+  WorldSettings settings;
+  Profile profile;
+  std::int64_t step_count = 0;  // steps taken
+
+  explicit World(const WorldSettings& s) : settings(s), pool_(std::make_unique<ThreadPool>(s.threads)) {}
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  ThreadPool& pool() { return *pool_; }
+  /// Changes the number of threads (results do not depend on it).
+  void set_threads(int threads);
+  int moving() const { return state.moving; }
+  int size() const { return state.size(); }
+  /// Memory held, split by what it serves.
+  std::size_t bytes_per_static_particle() const;
+
+ private:
+  std::unique_ptr<ThreadPool> pool_;
+};
+
+/// Lays out blocks (entities first, then terrains, each in order of adding),
+/// places entities and builds b, the collision rules and the static grid.
+class WorldBuilder {
+ public:
+  void add_entity(std::string name, std::string plugin, std::shared_ptr<Entity> entity,
+                  Placement placement = {});
+  void add_terrain(std::string name, std::string plugin, std::shared_ptr<Terrain> terrain);
+  /// Throws std::invalid_argument naming the entity and particle on bad initial values.
+  std::unique_ptr<World> build(const WorldSettings& settings) const;
+
+ private:
+  std::vector<EntitySlot> entities_;
+  std::vector<TerrainSlot> terrains_;
+};
+
+}  // namespace sixmat
