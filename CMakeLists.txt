@@ -32,6 +32,9 @@ set(SIXMAT_PLUGIN_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/sixmat/plugins)
 # Plugins land next to each other in the build tree so the loader finds them there.
 set(SIXMAT_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SixmatPlugin)
+
 add_subdirectory(kernel)
 foreach(plugin terrain inchworm roller)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${plugin}/CMakeLists.txt)

@@ -6,11 +6,12 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sixmat {
 
 /// Type of a declared parameter.
-enum class ParamType : std::uint32_t { Number = 0, Integer = 1, String = 2, Boolean = 3 };
+enum class ParamType : std::uint32_t { Number = 0, Integer = 1, String = 2, Boolean = 3, List = 4 };
 
 inline const char* param_type_name(ParamType t) {
   switch (t) {
@@ -18,6 +19,7 @@ inline const char* param_type_name(ParamType t) {
     case ParamType::Integer: return "integer";
     case ParamType::String: return "string";
     case ParamType::Boolean: return "boolean";
+    case ParamType::List: return "array of numbers";
   }
   return "?";
 }
@@ -31,6 +33,8 @@ struct ParamSpec {
   double min;                  ///< smallest allowed Number/Integer (inclusive)
   double max;                  ///< largest allowed Number/Integer (inclusive)
   const char* choices;         ///< String only: allowed values separated by '|', or "" for any
+  const double* default_list;  ///< List only: the default numbers
+  std::uint32_t list_length;   ///< List only: required number of elements (each in [min, max])
   const char* unit;            ///< unit for the docs ("steps", "1/step", "" if none)
   const char* help;            ///< one line for `sixmat plugins`
 };
@@ -50,6 +54,7 @@ struct ParamValue {
   ParamType type = ParamType::Number;
   double number = 0.0;  ///< Number, Integer, Boolean
   std::string text;     ///< String
+  std::vector<double> list;  ///< List
   SourcePlace place;    ///< where it was written (line 0: the declared default)
 };
 
@@ -70,11 +75,30 @@ class ParamSet {
   }
   bool boolean(const std::string& key) const { return value(key).number != 0.0; }
   const std::string& text(const std::string& key) const { return value(key).text; }
+  const std::vector<double>& list(const std::string& key) const { return value(key).list; }
   const std::map<std::string, ParamValue>& all() const { return values_; }
 
  private:
   std::map<std::string, ParamValue> values_;
 };
+
+/// Every declared key at its default (what the loader starts from; handy in tests).
+inline ParamSet default_params(const ParamSpec* specs, std::uint32_t count) {
+  ParamSet set;
+  for (std::uint32_t k = 0; k < count; ++k) {
+    const ParamSpec& spec = specs[k];
+    ParamValue v;
+    v.type = spec.type;
+    v.number = spec.default_number;
+    if (spec.type == ParamType::String && spec.default_string) v.text = spec.default_string;
+    if (spec.type == ParamType::List && spec.default_list) {
+      v.list.assign(spec.default_list, spec.default_list + spec.list_length);
+    }
+    v.place.file = "(default)";
+    set.set(spec.key, std::move(v));
+  }
+  return set;
+}
 
 /// How a plugin's create function reports a bad parameter combination: it
 /// fills this in and returns nullptr (never throws across the library boundary).

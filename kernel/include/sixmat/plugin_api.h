@@ -57,6 +57,12 @@ struct StepContext {
 
 /// An entity: one block of particles with its rules, R and M (model.md
 /// sections 1-3). All indices are local to the entity's block.
+///
+/// React and Remember are functions of their context: whatever must persist
+/// from step to step lives in the memory m, never in the object. The kernel
+/// may call React several times per step (substeps), from any thread (one
+/// entity at a time per object), and a test may share one object between two
+/// worlds. Observables are the exception: they describe the last React call.
 class BOOST_SYMBOL_VISIBLE Entity {
  public:
   virtual ~Entity() = default;
