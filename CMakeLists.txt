@@ -15,6 +15,10 @@ option(SIXMAT_VALIDATE "Validation checks (NaN scans, bound checks) in the step"
 
 # Bit-reproducible floating point: no contraction into FMA, no fast-math.
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -pedantic)
+# GCC 12 reports -Wrestrict falsely on `"literal" + std::string` (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(DEFINED ENV{CI})
   add_compile_options(-Werror)
 endif()

@@ -1,0 +1,11 @@
+file(GLOB SIXMAT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_executable(sixmat ${SIXMAT_APP_SOURCES})
+target_link_libraries(sixmat PRIVATE sixmat::kernel)
+set_target_properties(sixmat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Plugins are loaded at run time; build them with the program.
+foreach(plugin terrain inchworm roller)
+  if(TARGET sixmat_${plugin})
+    add_dependencies(sixmat sixmat_${plugin})
+  endif()
+endforeach()
+install(TARGETS sixmat RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,41 @@
+// `sixmat check WORLD.toml`: the whole load, plugins and initial state
+// included, without a single step.
+#include <cstdio>
+
+#include "world_session.h"
+
+namespace sixmat::cli {
+
+namespace {
+const char* kCheckHelp =
+    "usage: sixmat check WORLD.toml [--plugin-path DIR]...\n"
+    "\n"
+    "Reads the world file, loads its plugins, checks every key, type and range,\n"
+    "creates the entities and terrains and builds the initial state. Prints a\n"
+    "one-line description and exits 0, or prints each problem as\n"
+    "file:line:col: message and exits 2.\n"
+    "\n"
+    "  --plugin-path DIR   look for plugins in DIR first (repeatable)\n";
+}  // namespace
+
+int check_command(const std::vector<std::string>& argv) {
+  Args args(argv, {"plugin-path"}, {"help"});
+  if (args.flag("help")) {
+    std::fputs(kCheckHelp, stdout);
+    return kOk;
+  }
+  if (args.positionals().size() != 1) throw UsageError{"expected one world file"};
+  try {
+    LoadedWorld lw = load_world(args, args.positionals()[0]);
+    const World& w = *lw.world;
+    std::printf("%s: ok: %zu entities (%d moving particles), %zu terrains (%d static particles), %zu bonds\n",
+                args.positionals()[0].c_str(), w.layout.entities.size(), w.moving(),
+                w.layout.terrains.size(), w.size() - w.moving(), w.bonds.entries());
+    return kOk;
+  } catch (const InputError& e) {
+    print_input_error(e);
+    return kBadInput;
+  }
+}
+
+}  // namespace sixmat::cli

@@ -1,0 +1,118 @@
+#include "cli.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace sixmat::cli {
+
+namespace fs = std::filesystem;
+
+Args::Args(const std::vector<std::string>& argv, const std::vector<std::string>& value_options,
+           const std::vector<std::string>& flag_options) {
+  auto is = [](const std::vector<std::string>& list, const std::string& s) {
+    for (const auto& x : list) if (x == s) return true;
+    return false;
+  };
+  for (std::size_t k = 0; k < argv.size(); ++k) {
+    const std::string& a = argv[k];
+    if (a.rfind("--", 0) == 0 && a.size() > 2) {
+      std::string name = a.substr(2), val;
+      const auto eq = name.find('=');
+      const bool inline_value = eq != std::string::npos;
+      if (inline_value) {
+        val = name.substr(eq + 1);
+        name = name.substr(0, eq);
+      }
+      if (is(flag_options, name) && !inline_value) {
+        flags_[name] = true;
+      } else if (is(value_options, name)) {
+        if (!inline_value) {
+          if (k + 1 >= argv.size()) throw UsageError{"option --" + name + " needs a value"};
+          val = argv[++k];
+        }
+        values_.emplace(name, val);
+      } else {
+        throw UsageError{"unknown option '" + a + "'"};
+      }
+    } else {
+      positionals_.push_back(a);
+    }
+  }
+}
+
+std::optional<std::string> Args::value(const std::string& name) const {
+  auto range = values_.equal_range(name);
+  if (range.first == range.second) return std::nullopt;
+  return std::prev(range.second)->second;  // the last one given wins
+}
+
+std::vector<std::string> Args::values(const std::string& name) const {
+  std::vector<std::string> out;
+  auto range = values_.equal_range(name);
+  for (auto it = range.first; it != range.second; ++it) out.push_back(it->second);
+  return out;
+}
+
+std::optional<long long> Args::integer(const std::string& name, long long lo, long long hi) const {
+  auto v = value(name);
+  if (!v) return std::nullopt;
+  errno = 0;
+  char* end = nullptr;
+  const long long x = std::strtoll(v->c_str(), &end, 10);
+  if (v->empty() || *end != '\0' || errno == ERANGE || x < lo || x > hi) {
+    throw UsageError{"--" + name + " must be a whole number from " + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ", not '" + *v + "'"};
+  }
+  return x;
+}
+
+fs::path output_path(const fs::path& out_dir, const std::string& requested, bool allow_any) {
+  const fs::path p(requested);
+  if (!allow_any) {
+    if (p.is_absolute()) {
+      throw std::invalid_argument("output path '" + requested +
+                                  "' is absolute; outputs go under --out (use --allow-any-path to permit)");
+    }
+    for (const auto& part : p) {
+      if (part == "..") {
+        throw std::invalid_argument("output path '" + requested +
+                                    "' leaves the output folder with '..' (use --allow-any-path to permit)");
+      }
+    }
+  }
+  return p.is_absolute() ? p : out_dir / p;
+}
+
+void write_file_atomically(const fs::path& file, const std::string& text) {
+  const fs::path tmp = file.string() + ".tmp" + std::to_string(::getpid());
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw std::runtime_error(file.string() + ": cannot write: " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const std::string why = std::strerror(errno);
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw std::runtime_error(file.string() + ": write failed: " + why);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(file.string() + ": write failed: " + std::strerror(errno));
+  }
+  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(file.string() + ": cannot rename into place: " + why);
+  }
+}
+
+}  // namespace sixmat::cli

@@ -1,0 +1,52 @@
+// Command-line plumbing shared by the subcommands: options, exit codes, paths.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sixmat::cli {
+
+enum Exit : int { kOk = 0, kRuntimeFailure = 1, kBadInput = 2, kInterrupted = 130 };
+
+/// Thrown for bad command-line use; main prints it with the usage hint (exit 2).
+struct UsageError {
+  std::string message;
+};
+
+/// One subcommand's options: `--name value` and `--flag`, plus positionals.
+class Args {
+ public:
+  /// value_options take a value; flag_options do not. Unknown options are a UsageError.
+  Args(const std::vector<std::string>& argv, const std::vector<std::string>& value_options,
+       const std::vector<std::string>& flag_options);
+  bool flag(const std::string& name) const { return flags_.count(name) != 0; }
+  std::optional<std::string> value(const std::string& name) const;
+  /// Every value given for a repeatable option, in order.
+  std::vector<std::string> values(const std::string& name) const;
+  const std::vector<std::string>& positionals() const { return positionals_; }
+  /// A whole number in [lo, hi] or a UsageError naming the option.
+  std::optional<long long> integer(const std::string& name, long long lo, long long hi) const;
+
+ private:
+  std::multimap<std::string, std::string> values_;
+  std::map<std::string, bool> flags_;
+  std::vector<std::string> positionals_;
+};
+
+/// A path the world file or user asked to write, resolved against `out_dir`.
+/// Absolute paths and '..' are refused unless allow_any (a UsageError-like
+/// message is returned through the exception type std::invalid_argument).
+std::filesystem::path output_path(const std::filesystem::path& out_dir, const std::string& requested,
+                                  bool allow_any);
+
+/// Writes `text` to `file` atomically: a temporary file, fsync, rename.
+void write_file_atomically(const std::filesystem::path& file, const std::string& text);
+
+int run_command(const std::vector<std::string>& args);
+int check_command(const std::vector<std::string>& args);
+int plugins_command(const std::vector<std::string>& args);
+
+}  // namespace sixmat::cli

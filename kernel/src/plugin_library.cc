@@ -1,0 +1,182 @@
+#include "plugin_library.h"
+
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <boost/dll/shared_library.hpp>
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+namespace sixmat {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr const char* kDescriptorSymbol = "sixmat_plugin_descriptor";
+const std::string kPrefix = "libsixmat_";
+const std::string kSuffix = ".so";
+
+std::string file_name_of(const std::string& name) { return kPrefix + name + kSuffix; }
+}  // namespace
+
+bool is_plugin_name(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  for (char ch : name) {
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_')) return false;
+  }
+  return true;
+}
+
+LoadedPlugin::LoadedPlugin(std::shared_ptr<boost::dll::shared_library> library,
+                           const PluginDescriptor* descriptor, fs::path file)
+    : library_(std::move(library)), descriptor_(descriptor), file_(std::move(file)) {}
+
+std::shared_ptr<Entity> LoadedPlugin::create_entity(const ParamSet& params, PluginError& err) const {
+  if (descriptor_->kind != PluginKind::Entity || !descriptor_->create_entity) {
+    err.message = "plugin '" + name() + "' is not an entity plugin";
+    return nullptr;
+  }
+  Entity* raw = descriptor_->create_entity(params, err);
+  if (!raw) {
+    if (err.message.empty()) err.message = "plugin '" + name() + "' refused to create the entity";
+    return nullptr;
+  }
+  auto destroy = descriptor_->destroy_entity;
+  auto lib = library_;  // the deleter holds the library: code outlives the object
+  return std::shared_ptr<Entity>(raw, [destroy, lib](Entity* e) { destroy(e); });
+}
+
+std::shared_ptr<Terrain> LoadedPlugin::create_terrain(const ParamSet& params, PluginError& err) const {
+  if (descriptor_->kind != PluginKind::Terrain || !descriptor_->create_terrain) {
+    err.message = "plugin '" + name() + "' is not a terrain plugin";
+    return nullptr;
+  }
+  Terrain* raw = descriptor_->create_terrain(params, err);
+  if (!raw) {
+    if (err.message.empty()) err.message = "plugin '" + name() + "' refused to create the terrain";
+    return nullptr;
+  }
+  auto destroy = descriptor_->destroy_terrain;
+  auto lib = library_;
+  return std::shared_ptr<Terrain>(raw, [destroy, lib](Terrain* t) { destroy(t); });
+}
+
+const ParamSpec* LoadedPlugin::find_param(const std::string& key) const {
+  for (std::uint32_t k = 0; k < descriptor_->param_count; ++k) {
+    if (key == descriptor_->params[k].key) return &descriptor_->params[k];
+  }
+  return nullptr;
+}
+
+std::vector<fs::path> PluginRegistry::default_search_path(const std::vector<fs::path>& extra) {
+  std::vector<fs::path> path = extra;
+  if (const char* env = std::getenv("SIXMAT_PLUGIN_PATH")) {
+    std::stringstream ss(env);
+    std::string item;
+    while (std::getline(ss, item, ':')) {
+      if (!item.empty()) path.emplace_back(item);
+    }
+  }
+  std::error_code ec;
+  const fs::path exe = boost::dll::program_location(ec);
+  if (!ec) path.push_back(exe.parent_path().parent_path() / SIXMAT_PLUGIN_INSTALL_SUBDIR);
+  path.emplace_back(SIXMAT_BUILD_PLUGIN_DIR);
+  return path;
+}
+
+PluginRegistry::PluginRegistry(std::vector<fs::path> search_path)
+    : search_path_(std::move(search_path)) {}
+
+std::vector<std::pair<std::string, fs::path>> PluginRegistry::discover() const {
+  std::vector<std::pair<std::string, fs::path>> found;
+  std::set<std::string> seen;
+  for (const fs::path& dir : search_path_) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    for (const fs::path& f : files) {
+      const std::string fname = f.filename().string();
+      if (fname.size() <= kPrefix.size() + kSuffix.size() || fname.rfind(kPrefix, 0) != 0 ||
+          fname.compare(fname.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0) {
+        continue;
+      }
+      const std::string name = fname.substr(kPrefix.size(), fname.size() - kPrefix.size() - kSuffix.size());
+      if (is_plugin_name(name) && seen.insert(name).second) found.emplace_back(name, f);
+    }
+  }
+  return found;
+}
+
+std::unique_ptr<LoadedPlugin> open_plugin_file(const fs::path& file, const std::string& expected_name) {
+  auto lib = std::make_shared<boost::dll::shared_library>();
+  try {
+    lib->load(file, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  } catch (const std::exception& e) {
+    throw PluginLoadError(file.string() + ": cannot load plugin library: " + e.what());
+  }
+  if (!lib->has(kDescriptorSymbol)) {
+    throw PluginLoadError(file.string() + ": not a sixmat plugin (no '" + kDescriptorSymbol +
+                          "' symbol; export it with SIXMAT_EXPORT_PLUGIN)");
+  }
+  const PluginDescriptor* d = &lib->get_alias<const PluginDescriptor>(kDescriptorSymbol);
+  // Only the first two fields are read before they are checked: their layout
+  // is the one thing every API version shares.
+  if (d->api_version != kPluginApiVersion) {
+    throw PluginLoadError(file.string() + ": plugin API version " + std::to_string(d->api_version) +
+                          ", but this sixmat needs version " + std::to_string(kPluginApiVersion) +
+                          "; rebuild the plugin against this sixmat's headers");
+  }
+  if (d->descriptor_size != sizeof(PluginDescriptor)) {
+    throw PluginLoadError(file.string() + ": descriptor size " + std::to_string(d->descriptor_size) +
+                          " bytes, but this sixmat (API version " + std::to_string(kPluginApiVersion) +
+                          ") expects " + std::to_string(sizeof(PluginDescriptor)));
+  }
+  if (!d->name || expected_name != d->name) {
+    throw PluginLoadError(file.string() + ": declares the name '" + std::string(d->name ? d->name : "") +
+                          "', but the file is named for '" + expected_name + "'");
+  }
+  const bool entity_ok = d->kind == PluginKind::Entity && d->create_entity && d->destroy_entity;
+  const bool terrain_ok = d->kind == PluginKind::Terrain && d->create_terrain && d->destroy_terrain;
+  if (!entity_ok && !terrain_ok) {
+    throw PluginLoadError(file.string() + ": descriptor has no kind or lacks its create/destroy functions");
+  }
+  if (d->param_count > 0 && !d->params) {
+    throw PluginLoadError(file.string() + ": descriptor declares parameters but has no table");
+  }
+  std::set<std::string> keys;
+  for (std::uint32_t k = 0; k < d->param_count; ++k) {
+    const ParamSpec& s = d->params[k];
+    if (!s.key || !is_plugin_name(s.key) || !keys.insert(s.key).second) {
+      throw PluginLoadError(file.string() + ": parameter " + std::to_string(k) +
+                            " has a missing, malformed or repeated key");
+    }
+  }
+  return std::make_unique<LoadedPlugin>(std::move(lib), d, file);
+}
+
+const LoadedPlugin& PluginRegistry::load(const std::string& name) {
+  if (!is_plugin_name(name)) {
+    throw PluginLoadError("'" + name + "' is not a plugin name (names are [a-z0-9_]+, never paths)");
+  }
+  if (auto it = loaded_.find(name); it != loaded_.end()) return *it->second;
+  for (const fs::path& dir : search_path_) {
+    const fs::path file = dir / file_name_of(name);
+    std::error_code ec;
+    if (fs::is_regular_file(file, ec)) {
+      auto plugin = open_plugin_file(file, name);
+      return *loaded_.emplace(name, std::move(plugin)).first->second;
+    }
+  }
+  std::string msg = "no plugin '" + name + "' (looked for " + file_name_of(name) + " in:";
+  for (const fs::path& dir : search_path_) msg += " " + dir.string();
+  msg += "; plugins found:";
+  const auto found = discover();
+  if (found.empty()) msg += " none";
+  for (const auto& [n, f] : found) msg += " " + n;
+  msg += ")";
+  throw PluginLoadError(msg);
+}
+
+}  // namespace sixmat

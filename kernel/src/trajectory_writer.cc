@@ -1,0 +1,53 @@
+#include "trajectory_writer.h"
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace sixmat {
+
+std::string species_of(const World& world, int g) {
+  if (g >= world.moving()) return "terrain";
+  return world.layout.entity_of(g).plugin;
+}
+
+TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& file, bool terrain_every_frame)
+    : file_(file), terrain_every_frame_(terrain_every_frame) {
+  out_ = std::fopen(file.c_str(), "wb");
+  if (!out_) throw std::runtime_error(file.string() + ": cannot write trajectory: " + std::strerror(errno));
+}
+
+TrajectoryWriter::~TrajectoryWriter() {
+  if (out_) std::fclose(out_);
+}
+
+void TrajectoryWriter::write_frame(const World& world) {
+  const bool with_terrain = frames_ == 0 || terrain_every_frame_;
+  const int count = with_terrain ? world.size() : world.moving();
+  const State& st = world.state;
+  buffer_.clear();
+  char line[512];
+  std::snprintf(line, sizeof line, "%d\n", count);
+  buffer_ += line;
+  std::snprintf(line, sizeof line,
+                "Properties=species:S:1:pos:R:3:vel:R:3:entity:S:1:local:I:1 step=%lld time=%.17g "
+                "terrain=%s pbc=\"F F F\"\n",
+                static_cast<long long>(world.step_count), world.step_count * world.settings.time_step,
+                with_terrain ? "T" : "F");
+  buffer_ += line;
+  for (int g = 0; g < count; ++g) {
+    const bool moving = g < world.moving();
+    const std::string name = moving ? world.layout.entity_of(g).name : "terrain";
+    const int local = moving ? g - world.layout.entity_of(g).block.first : g - world.moving();
+    std::snprintf(line, sizeof line, "%s %.10g %.10g %.10g %.10g %.10g %.10g %s %d\n",
+                  species_of(world, g).c_str(), st.p(0, g), st.p(1, g), st.p(2, g), st.v(0, g),
+                  st.v(1, g), st.v(2, g), name.c_str(), local);
+    buffer_ += line;
+  }
+  if (std::fwrite(buffer_.data(), 1, buffer_.size(), out_) != buffer_.size() || std::fflush(out_) != 0) {
+    throw std::runtime_error(file_.string() + ": writing the trajectory failed: " + std::strerror(errno));
+  }
+  ++frames_;
+}
+
+}  // namespace sixmat

@@ -1,0 +1,339 @@
+#include "world_loader.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "toml_values.h"
+
+namespace sixmat {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const char* const kMethods[] = {"paper"};
+
+bool is_entity_name(const std::string& s) {
+  if (s.empty() || s.size() > 128) return false;
+  for (char ch : s) {
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-')) return false;
+  }
+  return true;
+}
+
+void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
+  in.reject_unknown(t, {"time_step", "steps", "method", "threads", "skin", "collide_entities"},
+                    "[simulation]");
+  if (auto n = t.get("time_step")) {
+    if (auto x = in.number(*n, "time_step", 0.0, kInf)) {
+      if (*x <= 0.0) {
+        in.errors().add(in.place(*n), "'time_step' must be positive");
+      } else {
+        sim.time_step = *x;
+      }
+    }
+  }
+  if (auto n = t.get("steps")) {
+    if (auto x = in.integer(*n, "steps", 0, kMaxSteps)) sim.steps = *x;
+  }
+  if (auto n = t.get("method")) {
+    if (auto s = in.string(*n, "method")) {
+      bool known = false;
+      for (const char* m : kMethods) known = known || *s == m;
+      if (!known) in.errors().add(in.place(*n), "unknown method \"" + *s + "\" (known: paper)");
+      sim.method = *s;
+    }
+  }
+  if (auto n = t.get("threads")) {
+    if (auto x = in.integer(*n, "threads", 0, 1024)) sim.threads = static_cast<int>(*x);
+  }
+  if (auto n = t.get("skin")) {
+    if (auto x = in.number(*n, "skin", 0.0, 100.0)) {
+      if (*x <= 0.0) in.errors().add(in.place(*n), "'skin' must be positive");
+      else sim.skin = *x;
+    }
+  }
+  if (auto n = t.get("collide_entities")) {
+    if (auto b = in.boolean(*n, "collide_entities")) sim.collide_entities = *b;
+  }
+}
+
+void read_output(TomlReader& in, const toml::table& t, OutputDef& out) {
+  in.reject_unknown(t, {"trajectory", "every", "terrain_every_frame"}, "[output]");
+  if (auto n = t.get("trajectory")) {
+    if (auto s = in.string(*n, "trajectory")) out.trajectory = *s;
+  }
+  if (auto n = t.get("every")) {
+    if (auto x = in.integer(*n, "every", 1, kMaxSteps)) out.every = *x;
+  }
+  if (auto n = t.get("terrain_every_frame")) {
+    if (auto b = in.boolean(*n, "terrain_every_frame")) out.terrain_every_frame = *b;
+  }
+}
+
+// Keys of [[entity]] / [[terrain]] that the world file itself defines; all
+// others belong to the plugin.
+const std::set<std::string> kEntityKeys = {"name", "plugin", "position", "yaw", "replicate"};
+const std::set<std::string> kTerrainKeys = {"name", "plugin"};
+
+// Reads the plugin's own keys of one component table against its declaration.
+void read_params(TomlReader& in, const toml::table& t, const std::set<std::string>& own_keys,
+                 ComponentDef& c) {
+  const PluginDescriptor& d = c.plugin->descriptor();
+  c.params = default_params(d.params, d.param_count);
+  for (auto&& [key, node] : t) {
+    const std::string k(key.str());
+    if (own_keys.count(k)) continue;
+    const ParamSpec* spec = c.plugin->find_param(k);
+    if (!spec) {
+      std::string list;
+      for (const std::string& o : own_keys) list += (list.empty() ? "" : ", ") + o;
+      for (std::uint32_t i = 0; i < d.param_count; ++i) list += std::string(", ") + d.params[i].key;
+      in.errors().add(in.place(key), "unknown key '" + k + "' for plugin '" + c.plugin->name() +
+                                         "' (known keys: " + list + ")");
+      continue;
+    }
+    if (auto v = in.param(node, k, *spec)) c.params.set(k, std::move(*v));
+  }
+}
+
+// Loads the plugin named by t["plugin"], reporting at its place.
+const LoadedPlugin* read_plugin(TomlReader& in, const toml::table& t, const SourcePlace& table_at,
+                                PluginKind kind, PluginRegistry& registry) {
+  const toml::node* n = t.get("plugin");
+  if (!n) {
+    in.errors().add(table_at, "missing key 'plugin'");
+    return nullptr;
+  }
+  auto name = in.string(*n, "plugin");
+  if (!name) return nullptr;
+  try {
+    const LoadedPlugin& p = registry.load(*name);
+    if (p.descriptor().kind != kind) {
+      in.errors().add(in.place(*n), "plugin '" + *name + "' is " +
+                                        (p.descriptor().kind == PluginKind::Entity ? "an entity" : "a terrain") +
+                                        " plugin; it cannot be used here");
+      return nullptr;
+    }
+    return &p;
+  } catch (const PluginLoadError& e) {
+    in.errors().add(in.place(*n), e.what());
+    return nullptr;
+  }
+}
+
+// Expands `replicate = { count = [nx, ny, nz], offset = [dx, dy, dz] }` into
+// copies named <name>_<k>, k = (ix ny + iy) nz + iz.
+void read_entity(TomlReader& in, const toml::table& t, const SourcePlace& at, PluginRegistry& registry,
+                 std::vector<ComponentDef>& out) {
+  ComponentDef c;
+  c.at = at;
+  if (auto n = t.get("name")) {
+    if (auto s = in.string(*n, "name")) {
+      if (!is_entity_name(*s)) {
+        in.errors().add(in.place(*n), "entity name \"" + *s + "\" must be letters, digits, '_' or '-'");
+      }
+      c.name = *s;
+    }
+  } else {
+    in.errors().add(at, "[[entity]] needs a 'name'");
+  }
+  if (auto n = t.get("position")) {
+    if (auto xs = in.numbers(*n, "position", 3, -1e9, 1e9)) {
+      c.placement.position = Eigen::Vector3d((*xs)[0], (*xs)[1], (*xs)[2]);
+    }
+  }
+  if (auto n = t.get("yaw")) {
+    if (auto x = in.number(*n, "yaw", -36000.0, 36000.0)) c.placement.yaw_degrees = *x;
+  }
+  c.plugin = read_plugin(in, t, at, PluginKind::Entity, registry);
+  if (c.plugin) read_params(in, t, kEntityKeys, c);
+
+  long long counts[3] = {1, 1, 1};
+  double offset[3] = {0, 0, 0};
+  bool replicated = false;
+  if (auto n = t.get("replicate")) {
+    if (auto rt = n->as_table()) {
+      replicated = true;
+      in.reject_unknown(*rt, {"count", "offset"}, "replicate");
+      if (auto cn = rt->get("count")) {
+        if (auto xs = in.numbers(*cn, "replicate.count", 3, 1, static_cast<double>(kMaxReplicas))) {
+          long long total = 1;
+          for (int a = 0; a < 3; ++a) {
+            counts[a] = static_cast<long long>((*xs)[a]);
+            if (static_cast<double>(counts[a]) != (*xs)[a]) {
+              in.errors().add(in.place(*cn), "'replicate.count' must hold whole numbers");
+            }
+            total *= counts[a];
+          }
+          if (total > kMaxReplicas) {
+            in.errors().add(in.place(*cn), "replicate makes " + std::to_string(total) +
+                                               " copies; the limit is " + std::to_string(kMaxReplicas));
+            counts[0] = counts[1] = counts[2] = 1;
+          }
+        }
+      } else {
+        in.errors().add(in.place(*n), "replicate needs 'count' = [nx, ny, nz]");
+      }
+      if (auto on = rt->get("offset")) {
+        if (auto xs = in.numbers(*on, "replicate.offset", 3, -1e6, 1e6)) {
+          for (int a = 0; a < 3; ++a) offset[a] = (*xs)[a];
+        }
+      }
+    } else {
+      in.errors().add(in.place(*n), "'replicate' must be a table { count = [nx, ny, nz], offset = [dx, dy, dz] }");
+    }
+  }
+  if (!replicated) {
+    out.push_back(std::move(c));
+    return;
+  }
+  long long k = 0;
+  for (long long ix = 0; ix < counts[0]; ++ix) {
+    for (long long iy = 0; iy < counts[1]; ++iy) {
+      for (long long iz = 0; iz < counts[2]; ++iz, ++k) {
+        ComponentDef copy = c;
+        copy.name = c.name + "_" + std::to_string(k);
+        copy.placement.position += Eigen::Vector3d(ix * offset[0], iy * offset[1], iz * offset[2]);
+        out.push_back(std::move(copy));
+      }
+    }
+  }
+}
+
+void read_terrain(TomlReader& in, const toml::table& t, const SourcePlace& at, std::size_t index,
+                  PluginRegistry& registry, std::vector<ComponentDef>& out) {
+  ComponentDef c;
+  c.at = at;
+  c.name = "terrain" + (index == 0 ? std::string() : "_" + std::to_string(index));
+  if (auto n = t.get("name")) {
+    if (auto s = in.string(*n, "name")) {
+      if (!is_entity_name(*s)) in.errors().add(in.place(*n), "terrain name \"" + *s + "\" must be letters, digits, '_' or '-'");
+      c.name = *s;
+    }
+  }
+  c.plugin = read_plugin(in, t, at, PluginKind::Terrain, registry);
+  if (c.plugin) read_params(in, t, kTerrainKeys, c);
+  out.push_back(std::move(c));
+}
+
+// Each component's table, or an error when the key holds something else.
+template <class F>
+void for_each_table(TomlReader& in, const toml::node& node, const char* key, F&& f) {
+  auto arr = node.as_array();
+  if (!arr || !arr->is_array_of_tables()) {
+    in.errors().add(in.place(node), std::string("'") + key + "' must be an array of tables: write [[" + key + "]]");
+    return;
+  }
+  for (std::size_t k = 0; k < arr->size(); ++k) {
+    const toml::table& t = *arr->get(k)->as_table();
+    f(t, in.place(t));
+  }
+}
+
+void check_unique_names(TomlReader& in, const std::vector<ComponentDef>& list, const char* what) {
+  std::set<std::string> seen;
+  for (const ComponentDef& c : list) {
+    if (!c.name.empty() && !seen.insert(c.name).second) {
+      in.errors().add(c.at, std::string("duplicate ") + what + " name '" + c.name + "'");
+    }
+  }
+}
+
+}  // namespace
+
+WorldDefinition read_world_text(const std::string& text, const std::string& source_name,
+                                PluginRegistry& registry) {
+  WorldDefinition def;
+  def.file = source_name;
+  def.text = text;
+  toml::table root;
+  try {
+    root = toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    const SourcePlace at{source_name, static_cast<int>(e.source().begin.line),
+                         static_cast<int>(e.source().begin.column)};
+    throw InputError({at.str() + ": malformed TOML: " + std::string(e.description())});
+  }
+  ErrorList errors;
+  TomlReader in(source_name, errors);
+  in.reject_unknown(root, {"simulation", "entity", "terrain", "output"}, "the world file");
+  if (auto n = root.get("simulation")) {
+    if (auto t = n->as_table()) read_simulation(in, *t, def.simulation);
+    else errors.add(in.place(*n), "'simulation' must be a table: write [simulation]");
+  }
+  if (auto n = root.get("entity")) {
+    for_each_table(in, *n, "entity", [&](const toml::table& t, const SourcePlace& at) {
+      read_entity(in, t, at, registry, def.entities);
+    });
+  }
+  if (auto n = root.get("terrain")) {
+    std::size_t index = 0;
+    for_each_table(in, *n, "terrain", [&](const toml::table& t, const SourcePlace& at) {
+      read_terrain(in, t, at, index++, registry, def.terrains);
+    });
+  }
+  if (auto n = root.get("output")) {
+    if (auto t = n->as_table()) read_output(in, *t, def.output);
+    else errors.add(in.place(*n), "'output' must be a table: write [output]");
+  }
+  check_unique_names(in, def.entities, "entity");
+  check_unique_names(in, def.terrains, "terrain");
+  if (def.entities.empty() && errors.empty()) {
+    errors.add({source_name, 1, 1}, "the world has no [[entity]]: nothing would move");
+  }
+  errors.throw_if_any();
+  return def;
+}
+
+WorldDefinition read_world_file(const fs::path& file, PluginRegistry& registry) {
+  std::ifstream f(file, std::ios::binary);
+  if (!f) throw InputError({file.string() + ": cannot open the world file"});
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return read_world_text(ss.str(), file.string(), registry);
+}
+
+std::unique_ptr<World> build_world(const WorldDefinition& def) {
+  ErrorList errors;
+  WorldBuilder builder;
+  // A plugin's refusal names a key: report it where the key was written, or
+  // at the component's table when the key took its default.
+  auto refusal = [&](const ComponentDef& c, const PluginError& err) {
+    SourcePlace at = c.at;
+    if (!err.key.empty() && c.params.has(err.key) && c.params.value(err.key).place.line > 0) {
+      at = c.params.value(err.key).place;
+    }
+    errors.add(at, "plugin '" + c.plugin->name() + "' (" + c.name + "): " +
+                       (err.key.empty() ? "" : "'" + err.key + "': ") + err.message);
+  };
+  for (const ComponentDef& c : def.entities) {
+    PluginError err;
+    auto e = c.plugin->create_entity(c.params, err);
+    if (!e) refusal(c, err);
+    else builder.add_entity(c.name, c.plugin->name(), std::move(e), c.placement);
+  }
+  for (const ComponentDef& c : def.terrains) {
+    PluginError err;
+    auto t = c.plugin->create_terrain(c.params, err);
+    if (!t) refusal(c, err);
+    else builder.add_terrain(c.name, c.plugin->name(), std::move(t));
+  }
+  errors.throw_if_any();
+  WorldSettings s;
+  s.time_step = def.simulation.time_step;
+  s.threads = def.simulation.threads;
+  s.skin = def.simulation.skin;
+  s.collide_entities = def.simulation.collide_entities;
+  try {
+    return builder.build(s);
+  } catch (const std::invalid_argument& e) {
+    throw InputError({def.file + ": " + e.what()});
+  }
+}
+
+}  // namespace sixmat

@@ -1,0 +1,67 @@
+// The world file (design.md section 4; docs/world_format.md): TOML read into a
+// checked definition, then built into a World through the plugins.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "blocks.h"
+#include "input_error.h"
+#include "plugin_library.h"
+#include "world.h"
+
+namespace sixmat {
+
+/// Largest step count a world file or --steps may ask for.
+inline constexpr long long kMaxSteps = 1'000'000'000'000LL;
+/// Largest number of copies one `replicate` may make.
+inline constexpr long long kMaxReplicas = 1'000'000;
+
+struct SimulationDef {
+  double time_step = 0.01;
+  long long steps = 1000;
+  std::string method = "paper";
+  int threads = 0;
+  double skin = 1.0;
+  bool collide_entities = true;
+};
+
+/// One [[entity]] (after replication: one per copy) or [[terrain]].
+struct ComponentDef {
+  std::string name;
+  SourcePlace at;                        // its table in the file
+  const LoadedPlugin* plugin = nullptr;  // owned by the registry
+  Placement placement;                   // entities only
+  ParamSet params;                       // every declared key, checked
+};
+
+struct OutputDef {
+  std::string trajectory;  // extended XYZ path ("" = none), relative to --out
+  long long every = 100;   // steps between trajectory frames
+  bool terrain_every_frame = false;
+};
+
+struct WorldDefinition {
+  std::string file;  // as given, for messages
+  std::string text;  // the file's text (checkpoints keep it)
+  SimulationDef simulation;
+  std::vector<ComponentDef> entities;
+  std::vector<ComponentDef> terrains;
+  OutputDef output;
+};
+
+/// Reads and checks a world file; plugins are loaded from `registry`.
+/// Throws InputError with every problem as `file:line:col: message`.
+WorldDefinition read_world_file(const std::filesystem::path& file, PluginRegistry& registry);
+/// The same from text; `source_name` stands for the file in messages.
+WorldDefinition read_world_text(const std::string& text, const std::string& source_name,
+                                PluginRegistry& registry);
+
+/// Creates the entities and terrains and builds the World. Throws InputError
+/// when a plugin refuses its parameters (naming the key's place) or the
+/// initial state is bad (naming entity and particle).
+std::unique_ptr<World> build_world(const WorldDefinition& def);
+
+}  // namespace sixmat
