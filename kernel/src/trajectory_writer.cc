@@ -8,7 +8,8 @@ namespace sixmat {
 
 std::string species_of(const World& world, int g) {
   if (g >= world.moving()) return "terrain";
-  return world.layout.entity_of(g).plugin;
+  const EntitySlot& e = world.layout.entity_of(g);
+  return e.plugin + "_" + e.entity->part_name(g - e.block.first);
 }
 
 TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& file, bool terrain_every_frame)

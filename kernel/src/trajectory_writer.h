@@ -31,7 +31,7 @@ class TrajectoryWriter {
   std::string buffer_;
 };
 
-/// Species label of particle g: "<plugin>" for entity particles, "terrain" for static ones.
+/// Species label of particle g: "<plugin>_<part>" (inchworm_leg) for entity particles, "terrain" for static ones.
 std::string species_of(const World& world, int g);
 
 }  // namespace sixmat

@@ -55,6 +55,13 @@ struct StepContext {
       : world(w), own(w, b), block(b), terrain(t), step(steps_done), time_step(dt) {}
 };
 
+/// A line an entity reports for pictures (a sensor beam, say).
+struct OverlayLine {
+  double from[3] = {0, 0, 0};
+  double to[3] = {0, 0, 0};
+  int hit = 0;  ///< 1: drawn as "hit" (the beam sees terrain), 0: as "miss"
+};
+
 /// An entity: one block of particles with its rules, R and M (model.md
 /// sections 1-3). All indices are local to the entity's block.
 ///
@@ -88,6 +95,15 @@ class BOOST_SYMBOL_VISIBLE Entity {
 
   /// Writes m'_i = M_i(p, m) into m_next (3 x n, holding m on entry).
   virtual void remember(const StepContext& ctx, MutableColumns m_next) = 0;
+
+  /// Name of the part particle i belongs to ("body", "leg", "wheel"...), used
+  /// as the species in trajectories and for colours in pictures.
+  virtual const char* part_name(int /*i*/) const { return "body"; }
+
+  /// Lines the entity wants drawn over pictures, as of its last React
+  /// (Roller's beams): world coordinates, and whether the line "hits".
+  virtual int overlay_count() const { return 0; }
+  virtual OverlayLine overlay(int /*k*/) const { return {}; }
 
   /// Observables the entity reports after each React (beam flags, phase...).
   virtual int observable_count() const { return 0; }
