@@ -36,3 +36,9 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sixmatConfigVersion
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sixmatConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/sixmatConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sixmat)
+
+# The pair terms of bonds.cc divide unconditionally and discard the 0/0 of a
+# coincident pair with a select; -fno-trapping-math lets GCC vectorise that
+# (FP exceptions are masked anyway). It changes no computed value: every
+# operation stays an IEEE operation in the formula's order.
+set_source_files_properties(src/bonds.cc PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

@@ -48,5 +48,6 @@ void write_file_atomically(const std::filesystem::path& file, const std::string&
 int run_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);
 int plugins_command(const std::vector<std::string>& args);
+int render_command(const std::vector<std::string>& args);
 
 }  // namespace sixmat::cli

@@ -14,6 +14,7 @@ const char* kUsage =
     "  run WORLD.toml      simulate a world and print a summary\n"
     "  check WORLD.toml    validate a world file (plugins included) without running it\n"
     "  plugins             list the plugins found, their versions and declared keys\n"
+    "  render INPUT        pictures, animations and plots of a trajectory, world or metrics file\n"
     "\n"
     "`sixmat <command> --help` describes each command's options.\n";
 
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     if (command == "run") return run_command(args);
     if (command == "check") return check_command(args);
     if (command == "plugins") return plugins_command(args);
+    if (command == "render") return render_command(args);
     std::fprintf(stderr, "sixmat: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return kBadInput;
   } catch (const UsageError& e) {

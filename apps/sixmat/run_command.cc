@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "run_outputs.h"
 #include "run_summary.h"
 #include "step.h"
 #include "trajectory_writer.h"
@@ -74,6 +75,7 @@ int run_command(const std::vector<std::string>& argv) {
 
   LoadedWorld lw;
   std::unique_ptr<TrajectoryWriter> trajectory;
+  std::unique_ptr<viz::RunRecorder> recorder;
   std::filesystem::path dump_file;
   try {
     lw = load_world(args, file);
@@ -85,6 +87,21 @@ int run_command(const std::vector<std::string>& argv) {
     if (!out.trajectory.empty()) {
       trajectory = std::make_unique<TrajectoryWriter>(output_path(out_dir, out.trajectory, allow_any),
                                                       out.terrain_every_frame);
+    }
+    if (!out.image.empty() || !out.animation.empty() || !out.metrics.empty()) {
+      viz::RunVisualsSpec vs;
+      auto path = [&](const std::string& p) {
+        return p.empty() ? std::filesystem::path() : output_path(out_dir, p, allow_any);
+      };
+      vs.image = path(out.image);
+      vs.animation = path(out.animation);
+      vs.metrics = path(out.metrics);
+      vs.plots = path(out.plots);
+      vs.animation_every = vs.metrics_every = vs.track_every = out.every;
+      vs.picture.camera.view = out.view;
+      vs.picture.width = static_cast<int>(out.image_size[0]);
+      vs.picture.height = static_cast<int>(out.image_size[1]);
+      recorder = std::make_unique<viz::RunRecorder>(*lw.world, vs);
     }
   } catch (const InputError& e) {
     print_input_error(e);
@@ -113,6 +130,10 @@ int run_command(const std::vector<std::string>& argv) {
         PhaseTimer t(world.profile, Phase::Output);
         trajectory->write_frame(world);
       }
+      if (recorder) {
+        PhaseTimer t(world.profile, Phase::Output);
+        recorder->after_step(world);
+      }
       progress.update(s + 1);
     }
   } catch (const SimulationError& e) {
@@ -126,6 +147,19 @@ int run_command(const std::vector<std::string>& argv) {
   }
   progress.finish();
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (recorder) {
+    // Pictures of whatever was reached, also after a runtime failure.
+    try {
+      const viz::RunReport report = recorder->finish(world);
+      if (!quiet) {
+        for (const auto& f : report.files) std::fprintf(stderr, "wrote %s\n", f.c_str());
+        if (!report.animation_note.empty()) std::fprintf(stderr, "%s\n", report.animation_note.c_str());
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sixmat: error: %s\n", e.what());
+      status = kRuntimeFailure;
+    }
+  }
   if (status == kOk && !dump_file.empty()) {
     try {
       write_file_atomically(dump_file, state_csv(world));

@@ -148,9 +148,17 @@ std::unique_ptr<LoadedPlugin> open_plugin_file(const fs::path& file, const std::
   std::set<std::string> keys;
   for (std::uint32_t k = 0; k < d->param_count; ++k) {
     const ParamSpec& s = d->params[k];
-    if (!s.key || !is_plugin_name(s.key) || !keys.insert(s.key).second) {
-      throw PluginLoadError(file.string() + ": parameter " + std::to_string(k) +
-                            " has a missing, malformed or repeated key");
+    const std::string where = file.string() + ": parameter " + std::to_string(k);
+    if (!s.key) throw PluginLoadError(where + " has no key");
+    if (!is_plugin_name(s.key)) throw PluginLoadError(where + " has the malformed key '" + s.key + "' (keys are [a-z0-9_]+)");
+    if (!keys.insert(s.key).second) throw PluginLoadError(where + " has the repeated key '" + std::string(s.key) + "'");
+    for (const char* reserved : {"name", "plugin", "position", "yaw", "replicate"}) {
+      if (std::string(s.key) == reserved) {
+        throw PluginLoadError(where + " declares '" + std::string(s.key) + "', a key the world file itself defines");
+      }
+    }
+    if (s.type == ParamType::List && s.list_length > 0 && !s.default_list) {
+      throw PluginLoadError(where + " ('" + std::string(s.key) + "') is a list without a default");
     }
   }
   return std::make_unique<LoadedPlugin>(std::move(lib), d, file);

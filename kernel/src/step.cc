@@ -50,6 +50,12 @@ void evaluate_forces(World& world) {
   {
     PhaseTimer t(world.profile, Phase::Bonds);
     world.pool().parallel_for(st.moving, [&](int b, int e) {
+      gather_bond_positions(world.bonds, st, b, e);
+    }, 8192);
+    world.pool().parallel_for(st.moving, [&](int b, int e) {
+      compute_bond_terms(world.bonds, b, e);
+    }, 1024);
+    world.pool().parallel_for(st.moving, [&](int b, int e) {
       compute_bond_forces(world.bonds, st, b, e, st.bond);
     }, 1024);
   }

@@ -28,6 +28,9 @@ void TerrainGrid::build(const double* p, int first, int count, double cell_size)
       hi[a] = std::max(hi[a], c);
     }
   }
+  for (int a = 0; a < 3; ++a) {
+    if (!std::isfinite(hi[a] - lo[a])) throw std::invalid_argument("terrain spans too far to be binned");
+  }
   origin_ = lo;
   top_ = hi;
   // Keep the cell count within a few per particle so memory follows the
@@ -102,7 +105,8 @@ int TerrainGrid::nearest(const Eigen::Vector3d& x) const {
     for (std::uint32_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
       const std::uint32_t k = ids_[e];
       const double d2 = sq_dist(k, x);
-      if (d2 < best || (d2 == best && k < best_k)) {
+      // best_k < 0: even an overflowed (infinite) distance is a nearest one.
+      if (best_k < 0 || d2 < best || (d2 == best && k < best_k)) {
         best = d2;
         best_k = k;
       }
@@ -138,6 +142,7 @@ int TerrainGrid::nearest(const Eigen::Vector3d& x) const {
 }
 
 bool TerrainGrid::any_within(const Eigen::Vector3d& x, double r) const {
+  r = std::abs(r);  // the test is r * r: a negative radius means its magnitude
   const double r2 = r * r;
   const Eigen::Vector3d ext = Eigen::Vector3d::Constant(r);
   return for_cells_in_box(x - ext, x + ext, [&](std::uint32_t k) { return sq_dist(k, x) < r2; });
@@ -145,6 +150,7 @@ bool TerrainGrid::any_within(const Eigen::Vector3d& x, double r) const {
 
 void TerrainGrid::gather_within(const Eigen::Vector3d& x, double r,
                                 std::vector<std::uint32_t>& out) const {
+  r = std::abs(r);
   const double r2 = r * r;
   const std::size_t before = out.size();
   const Eigen::Vector3d ext = Eigen::Vector3d::Constant(r);
@@ -158,6 +164,7 @@ void TerrainGrid::gather_within(const Eigen::Vector3d& x, double r,
 bool TerrainGrid::any_near_half_line(const Eigen::Vector3d& o, const Eigen::Vector3d& u,
                                      double r) const {
   if (count_ == 0) return false;
+  r = std::abs(r);
   const double len = std::sqrt(u.x() * u.x() + u.y() * u.y() + u.z() * u.z());
   if (!(len > 0.0) || !std::isfinite(len)) return false;
   const Eigen::Vector3d uh(u.x() / len, u.y() / len, u.z() / len);
@@ -188,13 +195,20 @@ bool TerrainGrid::any_near_half_line(const Eigen::Vector3d& o, const Eigen::Vect
     t1 = std::min(t1, tb);
   }
   if (!(t0 <= t1)) return false;
+  // Walk from the entry point in whole pieces counted by an integer (a far
+  // origin would make t += piece stand still). The entry point carries the
+  // rounding of o + t0 u_hat, so the pieces' boxes grow by that much too.
+  const Eigen::Vector3d entry = o + t0 * uh;
+  const double length = t1 - t0;
+  const double slack = 4e-16 * (std::abs(t0) + o.cwiseAbs().maxCoeff());
+  const Eigen::Vector3d ext = Eigen::Vector3d::Constant(pad + slack);
   const double piece = h_;
-  const Eigen::Vector3d ext = Eigen::Vector3d::Constant(pad);
-  for (double t = t0; t <= t1; t += piece) {
-    const double te = std::min(t + piece, t1);
-    const Eigen::Vector3d a = o + t * uh, b = o + te * uh;
+  const auto pieces = static_cast<std::int64_t>(std::ceil(length / piece));
+  for (std::int64_t n = 0; n <= pieces; ++n) {
+    const double ta = std::min(n * piece, length), tb = std::min((n + 1) * piece, length);
+    const Eigen::Vector3d a = entry + ta * uh, b = entry + tb * uh;
     if (for_cells_in_box(a.cwiseMin(b) - ext, a.cwiseMax(b) + ext, hits)) return true;
-    if (te >= t1) break;
+    if (tb >= length) break;
   }
   return false;
 }

@@ -1,6 +1,7 @@
 #include "toml_values.h"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace sixmat {
@@ -78,6 +79,15 @@ std::optional<double> TomlReader::number(const toml::node& node, const std::stri
   if (x < lo || x > hi) {
     errors_.add(place(node), "'" + key + "' = " + format_number(x) + " is out of range: it must be " +
                                  range_text(lo, hi));
+    return std::nullopt;
+  }
+  return x;
+}
+
+std::optional<double> TomlReader::positive(const toml::node& node, const std::string& key, double hi) {
+  auto x = number(node, key, -std::numeric_limits<double>::infinity(), hi);
+  if (x && !(*x > 0.0)) {
+    errors_.add(place(node), "'" + key + "' must be positive, not " + format_number(*x));
     return std::nullopt;
   }
   return x;

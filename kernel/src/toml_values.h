@@ -28,6 +28,8 @@ class TomlReader {
 
   /// Finite number (integer or float) in [lo, hi]; reports and returns nullopt otherwise.
   std::optional<double> number(const toml::node& node, const std::string& key, double lo, double hi);
+  /// Finite number in (0, hi].
+  std::optional<double> positive(const toml::node& node, const std::string& key, double hi);
   /// Integer in [lo, hi].
   std::optional<long long> integer(const toml::node& node, const std::string& key, long long lo,
                                    long long hi);

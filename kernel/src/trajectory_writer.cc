@@ -31,8 +31,8 @@ void TrajectoryWriter::write_frame(const World& world) {
   std::snprintf(line, sizeof line, "%d\n", count);
   buffer_ += line;
   std::snprintf(line, sizeof line,
-                "Properties=species:S:1:pos:R:3:vel:R:3:entity:S:1:local:I:1 step=%lld time=%.17g "
-                "terrain=%s pbc=\"F F F\"\n",
+                "Properties=species:S:1:pos:R:3:vel:R:3:part:S:1:entity:S:1:local:I:1 step=%lld "
+                "time=%.17g terrain=%s pbc=\"F F F\"\n",
                 static_cast<long long>(world.step_count), world.step_count * world.settings.time_step,
                 with_terrain ? "T" : "F");
   buffer_ += line;
@@ -40,9 +40,11 @@ void TrajectoryWriter::write_frame(const World& world) {
     const bool moving = g < world.moving();
     const std::string name = moving ? world.layout.entity_of(g).name : "terrain";
     const int local = moving ? g - world.layout.entity_of(g).block.first : g - world.moving();
-    std::snprintf(line, sizeof line, "%s %.10g %.10g %.10g %.10g %.10g %.10g %s %d\n",
-                  species_of(world, g).c_str(), st.p(0, g), st.p(1, g), st.p(2, g), st.v(0, g),
-                  st.v(1, g), st.v(2, g), name.c_str(), local);
+    // ASE reads `species` as chemical symbols, so it holds the dummy element
+    // X and the part ("inchworm_leg") has a column of its own.
+    std::snprintf(line, sizeof line, "X %.10g %.10g %.10g %.10g %.10g %.10g %s %s %d\n", st.p(0, g),
+                  st.p(1, g), st.p(2, g), st.v(0, g), st.v(1, g), st.v(2, g),
+                  species_of(world, g).c_str(), name.c_str(), local);
     buffer_ += line;
   }
   if (std::fwrite(buffer_.data(), 1, buffer_.size(), out_) != buffer_.size() || std::fflush(out_) != 0) {

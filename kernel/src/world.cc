@@ -118,6 +118,12 @@ std::unique_ptr<World> WorldBuilder::build(const WorldSettings& settings) const 
   for (const TerrainSlot& slot : layout.terrains) {
     MutableColumns cols(st.p.data() + 3 * static_cast<std::size_t>(slot.block.first), 3, slot.block.count);
     slot.terrain->positions(cols);
+    for (int k = 0; k < slot.block.count; ++k) {
+      if (!cols.col(k).allFinite()) {
+        throw std::invalid_argument("terrain '" + slot.name + "' (plugin " + slot.plugin + ") particle " +
+                                    std::to_string(k) + ": position is not finite");
+      }
+    }
     st.p0.middleCols(slot.block.first, slot.block.count) = cols;
   }
   world->bonds.build(st, layout);

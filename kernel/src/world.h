@@ -21,7 +21,7 @@ namespace sixmat {
 struct WorldSettings {
   double time_step = 0.01;      // t of the model
   int threads = 1;              // 0 = every core
-  double skin = 1.0;            // Verlet skin of the contact candidate lists
+  double skin = 0.5;            // Verlet skin of the contact candidate lists
   bool collide_entities = true; // collisions between particles of different entities
 };
 

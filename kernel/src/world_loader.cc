@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -29,13 +30,7 @@ void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
   in.reject_unknown(t, {"time_step", "steps", "method", "threads", "skin", "collide_entities"},
                     "[simulation]");
   if (auto n = t.get("time_step")) {
-    if (auto x = in.number(*n, "time_step", 0.0, kInf)) {
-      if (*x <= 0.0) {
-        in.errors().add(in.place(*n), "'time_step' must be positive");
-      } else {
-        sim.time_step = *x;
-      }
-    }
+    if (auto x = in.positive(*n, "time_step", kInf)) sim.time_step = *x;
   }
   if (auto n = t.get("steps")) {
     if (auto x = in.integer(*n, "steps", 0, kMaxSteps)) sim.steps = *x;
@@ -52,10 +47,7 @@ void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
     if (auto x = in.integer(*n, "threads", 0, 1024)) sim.threads = static_cast<int>(*x);
   }
   if (auto n = t.get("skin")) {
-    if (auto x = in.number(*n, "skin", 0.0, 100.0)) {
-      if (*x <= 0.0) in.errors().add(in.place(*n), "'skin' must be positive");
-      else sim.skin = *x;
-    }
+    if (auto x = in.positive(*n, "skin", 100.0)) sim.skin = *x;
   }
   if (auto n = t.get("collide_entities")) {
     if (auto b = in.boolean(*n, "collide_entities")) sim.collide_entities = *b;
@@ -63,7 +55,29 @@ void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
 }
 
 void read_output(TomlReader& in, const toml::table& t, OutputDef& out) {
-  in.reject_unknown(t, {"trajectory", "every", "terrain_every_frame"}, "[output]");
+  in.reject_unknown(t, {"trajectory", "every", "terrain_every_frame", "image", "view", "image_size",
+                        "animation", "metrics", "plots"},
+                    "[output]");
+  for (auto [key, target] : {std::pair{"image", &out.image}, {"animation", &out.animation},
+                             {"metrics", &out.metrics}, {"plots", &out.plots}}) {
+    if (auto n = t.get(key)) {
+      if (auto s = in.string(*n, key)) *target = *s;
+    }
+  }
+  if (auto n = t.get("view")) {
+    if (auto s = in.string(*n, "view")) {
+      if (*s != "top" && *s != "side" && *s != "three_quarter") {
+        in.errors().add(in.place(*n), "unknown view \"" + *s + "\" (known: top, side, three_quarter)");
+      }
+      out.view = *s;
+    }
+  }
+  if (auto n = t.get("image_size")) {
+    if (auto xs = in.numbers(*n, "image_size", 2, 16, 8192)) out.image_size = *xs;
+  }
+  if (!out.plots.empty() && out.metrics.empty() && t.get("plots")) {
+    in.errors().add(in.place(*t.get("plots")), "'plots' are drawn from the metrics: set 'metrics' too");
+  }
   if (auto n = t.get("trajectory")) {
     if (auto s = in.string(*n, "trajectory")) out.trajectory = *s;
   }
@@ -198,6 +212,8 @@ void read_entity(TomlReader& in, const toml::table& t, const SourcePlace& at, Pl
       for (long long iz = 0; iz < counts[2]; ++iz, ++k) {
         ComponentDef copy = c;
         copy.name = c.name + "_" + std::to_string(k);
+        copy.replica = k;
+        copy.replicas_left = counts[0] * counts[1] * counts[2] - k;
         copy.placement.position += Eigen::Vector3d(ix * offset[0], iy * offset[1], iz * offset[2]);
         out.push_back(std::move(copy));
       }
@@ -235,12 +251,21 @@ void for_each_table(TomlReader& in, const toml::node& node, const char* key, F&&
   }
 }
 
+// Where a component's name came from, for a duplicate-name message.
+std::string origin_of(const ComponentDef& c) {
+  if (c.replica < 0) return "written at " + c.at.str();
+  return "copy " + std::to_string(c.replica) + " made by replicate of the [[entity]] at " + c.at.str();
+}
+
 void check_unique_names(TomlReader& in, const std::vector<ComponentDef>& list, const char* what) {
-  std::set<std::string> seen;
+  std::map<std::string, const ComponentDef*> seen;
   for (const ComponentDef& c : list) {
-    if (!c.name.empty() && !seen.insert(c.name).second) {
-      in.errors().add(c.at, std::string("duplicate ") + what + " name '" + c.name + "'");
-    }
+    if (c.name.empty()) continue;
+    auto [it, fresh] = seen.emplace(c.name, &c);
+    if (fresh) continue;
+    in.errors().add(c.at, std::string("duplicate ") + what + " name '" + c.name + "' (" +
+                              (c.replica >= 0 ? "this one is " + origin_of(c) + "; " : "") +
+                              "the first is " + origin_of(*it->second) + ")");
   }
 }
 
@@ -311,11 +336,25 @@ std::unique_ptr<World> build_world(const WorldDefinition& def) {
     errors.add(at, "plugin '" + c.plugin->name() + "' (" + c.name + "): " +
                        (err.key.empty() ? "" : "'" + err.key + "': ") + err.message);
   };
+  long long moving = 0;
   for (const ComponentDef& c : def.entities) {
     PluginError err;
     auto e = c.plugin->create_entity(c.params, err);
-    if (!e) refusal(c, err);
-    else builder.add_entity(c.name, c.plugin->name(), std::move(e), c.placement);
+    if (!e) {
+      refusal(c, err);
+      continue;
+    }
+    // Refuse an oversized crowd as soon as its size is known, before the
+    // copies are made: each copy of a replicate has as many particles.
+    const long long n = e->particle_count();
+    if (moving + n * c.replicas_left > kMaxMovingParticles) {
+      errors.add(c.at, "the entities would have more than " + std::to_string(kMaxMovingParticles) +
+                           " moving particles ('" + c.name + "' has " + std::to_string(n) +
+                           (c.replicas_left > 1 ? ", times " + std::to_string(c.replicas_left) + " copies" : "") + ")");
+      break;
+    }
+    moving += n;
+    builder.add_entity(c.name, c.plugin->name(), std::move(e), c.placement);
   }
   for (const ComponentDef& c : def.terrains) {
     PluginError err;

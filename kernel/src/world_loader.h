@@ -18,13 +18,15 @@ namespace sixmat {
 inline constexpr long long kMaxSteps = 1'000'000'000'000LL;
 /// Largest number of copies one `replicate` may make.
 inline constexpr long long kMaxReplicas = 1'000'000;
+/// Largest number of moving particles a world may have.
+inline constexpr long long kMaxMovingParticles = 20'000'000;
 
 struct SimulationDef {
   double time_step = 0.01;
   long long steps = 1000;
   std::string method = "paper";
   int threads = 0;
-  double skin = 1.0;
+  double skin = 0.5;
   bool collide_entities = true;
 };
 
@@ -35,12 +37,20 @@ struct ComponentDef {
   const LoadedPlugin* plugin = nullptr;  // owned by the registry
   Placement placement;                   // entities only
   ParamSet params;                       // every declared key, checked
+  long long replica = -1;                // copy number within its replicate, -1 when not replicated
+  long long replicas_left = 1;           // copies of its replicate from this one on
 };
 
 struct OutputDef {
   std::string trajectory;  // extended XYZ path ("" = none), relative to --out
-  long long every = 100;   // steps between trajectory frames
+  long long every = 100;   // steps between trajectory frames, metrics rows, animation frames
   bool terrain_every_frame = false;
+  std::string image;       // PNG of the final state with tracks ("" = none)
+  std::string view = "three_quarter";  // top | side | three_quarter
+  std::vector<double> image_size = {1200, 800};  // pixels [width, height]
+  std::string animation;   // .mp4 / .gif, or PNG frames when ffmpeg is missing ("" = none)
+  std::string metrics;     // per-entity metrics CSV ("" = none)
+  std::string plots;       // prefix of progress and speed plots ("" = none; needs metrics)
 };
 
 struct WorldDefinition {

@@ -59,6 +59,7 @@ class DenseReference {
   Eigen::Matrix3Xd p_, v_, m_, p0_;
   Eigen::VectorXd d_;
   std::int64_t steps_ = 0;
+  BruteForceTerrain terrain_;  // scans the static columns of p_ (declared after p_)
 };
 
 /// max over moving i of |p_kernel_i - p_dense_i| / max(1, |p_dense_i|) (model.md section 7).

@@ -1,0 +1,31 @@
+// The terrain plugin's declared keys and their checks (design.md section 4:
+// `shape`, and for the flat road `size`, `spacing`, `height`, `origin`).
+#pragma once
+
+#include <cstdint>
+
+#include "flat.h"
+#include "sixmat/params.h"
+
+namespace sixmat::terrains {
+
+enum class Shape { RoughRoad, Flat };
+
+/// What create_terrain builds, read from a ParamSet.
+struct TerrainConfig {
+  Shape shape = Shape::RoughRoad;
+  FlatSpec flat;  ///< only when shape == Flat
+};
+
+inline constexpr std::uint32_t kTerrainParamCount = 5;
+extern const ParamSpec kTerrainParams[kTerrainParamCount];
+
+/// Largest flat road, nx * nz (refused above this before anything is allocated).
+inline constexpr double kMaxFlatParticles = 2e8;
+
+/// Reads and checks every key. On a bad value or combination fills err (the
+/// offending key and a message naming it) and returns false. Throws only
+/// std::bad_alloc (building a message); create_terrain catches it.
+bool read_terrain_config(const ParamSet& params, TerrainConfig& out, PluginError& err);
+
+}  // namespace sixmat::terrains

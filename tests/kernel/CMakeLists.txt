@@ -1,0 +1,7 @@
+# Kernel tests (issue 2): the fast kernel against its slow twins in tests/support
+# (dense reference, brute-force terrain queries) and against hand-derived cases.
+sixmat_add_test(kernel_dense_twin_test SOURCES dense_twin_test.cc)
+sixmat_add_test(kernel_analytic_test SOURCES analytic_test.cc)
+sixmat_add_test(kernel_terrain_grid_test SOURCES terrain_grid_test.cc)
+sixmat_add_test(kernel_determinism_test SOURCES determinism_test.cc)
+sixmat_add_test(kernel_invariants_test SOURCES invariants_test.cc)

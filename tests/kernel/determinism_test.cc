@@ -1,0 +1,106 @@
+// Determinism by design (design.md 6.9; issue 2, item 4) and static terrain
+// (model.md section 1: terrain particles never move; issue 2, item 5).
+//
+// The scene has 70 chains of 62 particles (4340 moving), so that the pool's
+// parallel_for really splits the force rows between two threads (it keeps
+// at least 1024 rows per part), lying side by side 1.5 apart (contacts
+// between entities) and falling onto a flat road (contacts with terrain).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "scenes.h"
+#include "step.h"
+
+namespace sixmat::testing {
+namespace {
+
+constexpr int kSteps = 1000;
+
+std::unique_ptr<World> many_chains_world(int threads) {
+  WorldBuilder builder;
+  for (int e = 0; e < 70; ++e) {
+    Placement placement;
+    placement.position = Eigen::Vector3d(1.5 * (e % 10), 3.6 + 0.1 * (e % 3), 20.0 * (e / 10));
+    builder.add_entity("chain" + std::to_string(e), "test",
+                       std::make_shared<ChainEntity>(62, 0.3, 2.5, Eigen::Vector3d::Zero(),
+                                                     Eigen::Vector3d(0.002 * (e % 5), -0.05, 0.0)),
+                       placement);
+  }
+  builder.add_terrain("flat", "test",
+                      std::make_shared<PointsTerrain>(flat_points(18, 150, 1.0, 2.0, -2.0, -20.0)));
+  WorldSettings settings;
+  settings.threads = threads;
+  return builder.build(settings);
+}
+
+// FNV-1a (64 bit) over the bytes of p, v and m of every particle.
+std::uint64_t state_hash(const World& world) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const Eigen::Matrix3Xd* a : {&world.state.p, &world.state.v, &world.state.m}) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(a->data());
+    for (std::size_t k = 0; k < static_cast<std::size_t>(a->size()) * sizeof(double); ++k) {
+      h ^= bytes[k];
+      h *= 0x100000001b3ULL;
+    }
+  }
+  return h;
+}
+
+TEST(Determinism, StateHashIndependentOfThreadsAndRuns) {
+  auto one = many_chains_world(1);
+  ASSERT_GE(one->moving(), 4096);
+  const std::uint64_t initial = state_hash(*one);
+  run(*one, kSteps);
+  const std::uint64_t hash_one_thread = state_hash(*one);
+  EXPECT_NE(hash_one_thread, initial);
+
+  auto two = many_chains_world(2);
+  ASSERT_EQ(two->pool().size(), 2);
+  run(*two, kSteps);
+  EXPECT_EQ(state_hash(*two), hash_one_thread) << "1 vs 2 threads";
+
+  auto again = many_chains_world(1);
+  run(*again, kSteps);
+  EXPECT_EQ(state_hash(*again), hash_one_thread) << "second run";
+
+  // Switching the thread count mid-run changes nothing either.
+  auto switched = many_chains_world(2);
+  run(*switched, kSteps / 2);
+  switched->set_threads(1);
+  run(*switched, kSteps / 4);
+  switched->set_threads(3);
+  run(*switched, kSteps - kSteps / 2 - kSteps / 4);
+  EXPECT_EQ(state_hash(*switched), hash_one_thread) << "threads switched mid-run";
+}
+
+// Static particles keep their positions bit for bit (and zero v, m) over
+// 1000 steps, while chains rest on them and push them.
+TEST(StaticTerrain, NeverMovesBitForBit) {
+  auto world = many_chains_world(2);
+  const int moving = world->moving(), statics = world->size() - moving;
+  ASSERT_GT(statics, 0);
+  const Eigen::Matrix3Xd before = world->state.p.rightCols(statics);
+  bool touched = false;
+  for (int s = 0; s < kSteps; ++s) {
+    step(*world);
+    // Some particle is pushed by terrain: C != 0 with a terrain candidate.
+    if (!touched) {
+      for (int i = 0; i < moving && !touched; ++i) {
+        touched =
+            !world->contacts.terrain_row(i).empty() && world->state.contact.col(i).norm() > 0.0;
+      }
+    }
+  }
+  EXPECT_TRUE(touched) << "no terrain contact: the test would be vacuous";
+  const Eigen::Matrix3Xd after = world->state.p.rightCols(statics);
+  EXPECT_EQ(std::memcmp(before.data(), after.data(), sizeof(double) * 3 * statics), 0);
+  EXPECT_TRUE(world->state.v.rightCols(statics).isZero(0.0));
+  EXPECT_TRUE(world->state.m.rightCols(statics).isZero(0.0));
+  EXPECT_EQ(
+      std::memcmp(world->state.p0.data() + 3 * moving, after.data(), sizeof(double) * 3 * statics),
+      0);
+}
+
+}  // namespace
+}  // namespace sixmat::testing

@@ -1,0 +1,153 @@
+// The terrain plugin's declared keys and its parameter errors: each names
+// the offending key (design.md section 4).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "terrain_test_util.h"
+
+namespace sixmat::terrain_test {
+namespace {
+
+const ParamSpec* spec(const char* key) {
+  for (std::uint32_t k = 0; k < kTerrainDescriptor.param_count; ++k) {
+    if (std::string(kTerrainDescriptor.params[k].key) == key) return &kTerrainDescriptor.params[k];
+  }
+  return nullptr;
+}
+
+TEST(TerrainParams, DeclaredKeys) {
+  EXPECT_EQ(kTerrainDescriptor.param_count, 5u);
+  const ParamSpec* shape = spec("shape");
+  ASSERT_TRUE(shape);
+  EXPECT_EQ(shape->type, ParamType::String);
+  EXPECT_STREQ(shape->default_string, "rough_road");
+  EXPECT_STREQ(shape->choices, "rough_road|flat");
+  const ParamSpec* size = spec("size");
+  ASSERT_TRUE(size);
+  EXPECT_EQ(size->type, ParamType::List);
+  ASSERT_EQ(size->list_length, 2u);
+  EXPECT_EQ(size->default_list[0], 60.0);
+  EXPECT_EQ(size->default_list[1], 60.0);
+  EXPECT_EQ(size->min, 1.0);
+  ASSERT_TRUE(spec("spacing"));
+  EXPECT_EQ(spec("spacing")->type, ParamType::Number);
+  EXPECT_EQ(spec("spacing")->default_number, 1.0);
+  ASSERT_TRUE(spec("height"));
+  EXPECT_EQ(spec("height")->default_number, 2.0);
+  const ParamSpec* origin = spec("origin");
+  ASSERT_TRUE(origin);
+  EXPECT_EQ(origin->type, ParamType::List);
+  ASSERT_EQ(origin->list_length, 2u);
+  EXPECT_EQ(origin->default_list[0], 0.0);
+  EXPECT_EQ(origin->default_list[1], 0.0);
+  for (std::uint32_t k = 0; k < kTerrainDescriptor.param_count; ++k) {
+    const ParamSpec& s = kTerrainDescriptor.params[k];
+    EXPECT_TRUE(s.unit != nullptr) << s.key;
+    EXPECT_TRUE(s.help != nullptr && s.help[0] != '\0') << s.key;
+    EXPECT_TRUE(s.choices != nullptr) << s.key;
+    EXPECT_LE(s.min, s.max) << s.key;
+  }
+}
+
+// Creation fails, err.key is `key` and the message names it.
+void expect_error(const ParamSet& ps, const std::string& key) {
+  PluginError err;
+  TerrainPtr t = create(ps, err);
+  EXPECT_FALSE(t) << "expected an error for " << key;
+  EXPECT_EQ(err.key, key) << err.message;
+  EXPECT_NE(err.message.find(key), std::string::npos) << err.message;
+}
+
+ParamSet flat() {
+  ParamSet ps = defaults();
+  set_text(ps, "shape", "flat");
+  return ps;
+}
+
+TEST(TerrainParams, UnknownShape) {
+  ParamSet ps = defaults();
+  set_text(ps, "shape", "hexagon");
+  expect_error(ps, "shape");
+}
+
+TEST(TerrainParams, BadSize) {
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<std::vector<double>> bad = {
+      {0.0, 5.0}, {5.0, -1.0}, {2.5, 3.0}, {3.0, std::nan("")}, {inf, 1.0}, {4.0}, {1.0, 2.0, 3.0}};
+  for (const std::vector<double>& size : bad) {
+    ParamSet ps = flat();
+    set_list(ps, "size", size);
+    SCOPED_TRACE(::testing::PrintToString(size));
+    expect_error(ps, "size");
+  }
+}
+
+// 1e10 particles (240 GB of positions) is refused at once, before any
+// allocation; the limit itself is allowed.
+TEST(TerrainParams, HugeSizeRefused) {
+  ParamSet ps = flat();
+  set_list(ps, "size", {1e5, 1e5});
+  expect_error(ps, "size");
+  set_list(ps, "size", {2e8, 2.0});
+  expect_error(ps, "size");
+  set_list(ps, "size", {2e4, 1e4});
+  PluginError err;
+  TerrainPtr t = create(ps, err);
+  ASSERT_TRUE(t) << err.message;
+  EXPECT_EQ(t->particle_count(), 200000000);  // never asked for its positions here
+}
+
+TEST(TerrainParams, BadSpacingHeightOrigin) {
+  for (double s : {0.0, -1.0, std::nan(""), 1e7}) {
+    ParamSet ps = flat();
+    set_number(ps, "spacing", s);
+    expect_error(ps, "spacing");
+  }
+  for (double h : {std::nan(""), std::numeric_limits<double>::infinity(), -2e6}) {
+    ParamSet ps = flat();
+    set_number(ps, "height", h);
+    expect_error(ps, "height");
+  }
+  const std::vector<std::vector<double>> bad_origins = {
+      {1.0}, {0.0, std::nan("")}, {3e6, 0.0}, {0.0, 0.0, 0.0}};
+  for (const std::vector<double>& o : bad_origins) {
+    ParamSet ps = flat();
+    set_list(ps, "origin", o);
+    expect_error(ps, "origin");
+  }
+}
+
+// Rough Road takes none of the flat road's keys: writing one is an error even
+// at its default value, while the defaults themselves (line 0) are fine.
+TEST(TerrainParams, FlatKeyOnRoughRoad) {
+  for (const char* key : {"size", "spacing", "height", "origin"}) {
+    ParamSet ps = defaults();
+    ParamValue v = ps.value(key);
+    v.place.file = "world.toml";
+    v.place.line = 7;
+    ps.set(key, v);
+    expect_error(ps, key);
+    PluginError err;
+    create(ps, err);
+    EXPECT_NE(err.message.find("flat"), std::string::npos) << err.message;
+  }
+  ParamSet explicit_shape = defaults();
+  set_text(explicit_shape, "shape", "rough_road");
+  PluginError err;
+  EXPECT_TRUE(create(explicit_shape, err)) << err.message;
+}
+
+// A hand-made ParamSet without a declared key is an error, not a throw.
+TEST(TerrainParams, MissingKey) {
+  ParamSet ps;
+  set_text(ps, "shape", "flat");
+  set_list(ps, "size", {2.0, 2.0});
+  expect_error(ps, "spacing");
+  expect_error(ParamSet(), "shape");
+}
+
+}  // namespace
+}  // namespace sixmat::terrain_test

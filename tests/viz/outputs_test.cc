@@ -1,0 +1,145 @@
+// Metrics CSV, plots, animation frames and the run recorder.
+#include <fstream>
+
+#include "animation.h"
+#include "metrics_plots.h"
+#include "metrics_writer.h"
+#include "plot.h"
+#include "run_outputs.h"
+#include "step.h"
+#include "viz_test_util.h"
+
+namespace sixmat::viz {
+namespace {
+
+using test::Png;
+using test::ScratchDir;
+
+TEST(Metrics, MaxBondStretchMatchesABruteForceScan) {
+  auto world = sixmat::testing::chain_scene(400);
+  run(*world, 60);
+  // ChainEntity bonds every pair closer than 2.5 in p0 (tests/support/scenes.h).
+  const auto& p = world->state.p;
+  const auto& p0 = world->state.p0;
+  double worst = 0;
+  for (int i = 0; i < world->moving(); ++i) {
+    for (int j = 0; j < world->moving(); ++j) {
+      const double rest = (p0.col(j) - p0.col(i)).norm();
+      if (i != j && rest < 2.5)
+        worst = std::max(worst, std::abs((p.col(j) - p.col(i)).norm() - rest));
+    }
+  }
+  EXPECT_GT(worst, 0.0);
+  EXPECT_NEAR(max_bond_stretch(*world, 0), worst, 1e-12);
+}
+
+TEST(Metrics, OneRowPerEntityWithObservableColumns) {
+  ScratchDir dir;
+  auto world = test::beam_world();
+  {
+    MetricsWriter m(dir / "m.csv", *world);
+    m.write(*world);
+    run(*world, 5);
+    m.write(*world);
+    EXPECT_EQ(m.rows(), 2);
+  }
+  std::ifstream in(dir / "m.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "step,time,entity,cx,cy,cz,progress,lateral,max_bond_stretch,phase,w_l");
+  const MetricsTable t = read_metrics_csv(dir / "m.csv");
+  ASSERT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.entity[1], "snake");
+  EXPECT_EQ(t.values[t.column("step")][1], 5);
+  EXPECT_NEAR(t.values[t.column("time")][1], 0.05, 1e-12);
+  const Eigen::Vector3d c = world->state.p.leftCols(world->moving()).rowwise().mean();
+  EXPECT_NEAR(t.values[t.column("cz")][1], c.z(), 1e-8 * std::abs(c.z()));
+  EXPECT_TRUE(
+      std::isnan(t.values[t.column("progress")][1]));  // PointsTerrain has no progress measure
+  EXPECT_EQ(t.values[t.column("phase")][1], 1.0);
+  EXPECT_EQ(t.values[t.column("w_l")][1], -1.0);
+}
+
+TEST(Plots, LinePlotAndMetricsPlotsArePictures) {
+  ScratchDir dir;
+  EXPECT_EQ(nice_ticks(0, 10, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
+  LinePlot plot{
+      "Test", "time", "value", {{"a", {0, 1, 2}, {0, 1, 4}, -1}, {"b", {0, 2}, {1, 1}, -1}}};
+  write_line_plot(plot, dir / "plot.png", 500, 300);
+  Png png(dir / "plot.png");
+  ASSERT_TRUE(png.ok());
+  EXPECT_EQ(png.width(), 500);
+  EXPECT_EQ(png.height(), 300);
+  EXPECT_THROW(write_line_plot(LinePlot{"Empty", "x", "y", {}}, dir / "e.png"),
+               std::invalid_argument);
+
+  auto world = test::beam_world();
+  {
+    MetricsWriter m(dir / "m.csv", *world);
+    for (int k = 0; k < 4; ++k, run(*world, 10)) m.write(*world);
+  }
+  const auto files = write_metrics_plots(dir / "m.csv", dir / "run", 600, 400);
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0], dir / "run_progress.png");
+  EXPECT_TRUE(Png(files[0]).ok());
+  EXPECT_TRUE(Png(files[1]).ok());
+}
+
+TEST(Animation, FramesAreWrittenAndTheEncodeCommandNamesThem) {
+  ScratchDir dir;
+  auto world = test::beam_world();
+  const Scene scene = scene_of_world(*world, "anim");
+  const Camera cam = Camera::fit(CameraSpec{}, scene_content(scene), 1.0, 320, 200);
+  AnimationWriter w(dir / "clip.gif", AnimationOptions{10, true});
+  for (int k = 0; k < 3; ++k) w.add(scene, cam);
+  const AnimationResult r = w.finish();
+  EXPECT_EQ(r.frames, 3);
+  EXPECT_EQ(r.frames_dir, dir / "clip_frames");
+  EXPECT_NE(r.command.find("ffmpeg"), std::string::npos);
+  EXPECT_NE(r.command.find((dir / "clip_frames" / "frame_%05d.png").string()), std::string::npos);
+  for (int k = 0; k < 3; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05d.png", k);
+    EXPECT_TRUE(Png(r.frames_dir / name).ok()) << name;
+  }
+  EXPECT_EQ(r.encoded, ffmpeg_available());
+  if (r.encoded) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "clip.gif"));
+  }
+  EXPECT_THROW(AnimationWriter(dir / "clip.avi"), std::invalid_argument);
+}
+
+TEST(RunRecorder, WritesPictureMetricsPlotsAndFrames) {
+  ScratchDir dir;
+  auto world = test::beam_world();
+  RunVisualsSpec spec;
+  spec.image = dir / "final.png";
+  spec.metrics = dir / "m.csv";
+  spec.metrics_every = 10;
+  spec.plots = dir / "plots";
+  spec.animation = dir / "run.mp4";
+  spec.animation_every = 20;
+  spec.track_every = 5;
+  spec.picture.width = 400;
+  spec.picture.height = 300;
+  RunRecorder rec(*world, spec);
+  for (int s = 0; s < 45; ++s) {
+    step(*world);
+    rec.after_step(*world);
+  }
+  const RunReport report = rec.finish(*world);
+  EXPECT_TRUE(Png(dir / "final.png").ok());
+  EXPECT_EQ(read_metrics_csv(dir / "m.csv").rows(),
+            6u);  // steps 0, 10, 20, 30, 40 and the final 45
+  EXPECT_TRUE(Png(dir / "plots_progress.png").ok());
+  EXPECT_TRUE(Png(dir / "plots_speed.png").ok());
+  if (!ffmpeg_available()) {
+    EXPECT_TRUE(Png(dir / "run_frames" / "frame_00003.png").ok());  // steps 0, 20, 40, 45
+    EXPECT_FALSE(std::filesystem::exists(dir / "run_frames" / "frame_00004.png"));
+    EXPECT_NE(report.animation_note.find("ffmpeg"), std::string::npos);
+  }
+  EXPECT_EQ(rec.tracks(*world).at(0).points.cols(), 10);  // steps 0, 5, ..., 40 and 45
+}
+
+}  // namespace
+}  // namespace sixmat::viz

@@ -1,0 +1,135 @@
+#include "metrics_writer.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace sixmat::viz {
+
+double max_bond_stretch(const World& world, int e) {
+  const Block b = world.layout.entities[e].block;
+  const BondRows& bonds = world.bonds;
+  const Eigen::Matrix3Xd& p = world.state.p;
+  double worst = 0.0;
+  for (int i = b.first; i < b.first + b.count; ++i) {
+    for (std::uint32_t k = bonds.row_start[i]; k < bonds.row_start[i + 1]; ++k) {
+      const double len = (p.col(bonds.col[k]) - p.col(i)).norm();
+      worst = std::max(worst, std::abs(len - std::sqrt(bonds.rest_sq[k])));
+    }
+  }
+  return worst;
+}
+
+namespace {
+
+const Terrain* progress_terrain(const World& world) {
+  for (const TerrainSlot& t : world.layout.terrains) {
+    if (t.terrain->has_progress()) return t.terrain.get();
+  }
+  return nullptr;
+}
+
+/// A CSV field: quoted when it holds a comma, quote or newline.
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+void append_number(std::string& out, double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", x);
+  out += buf;
+}
+
+}  // namespace
+
+MetricsWriter::MetricsWriter(const std::filesystem::path& file, const World& world) : file_(file) {
+  columns_ = {"step",     "time",    "entity",          "cx", "cy", "cz",
+              "progress", "lateral", "max_bond_stretch"};
+  for (const EntitySlot& slot : world.layout.entities) {
+    std::vector<int> map;
+    for (int k = 0; k < slot.entity->observable_count(); ++k) {
+      const std::string name = slot.entity->observable_name(k);
+      int c = -1;
+      for (std::size_t j = 0; j < observables_.size(); ++j) {
+        if (observables_[j] == name) c = static_cast<int>(j);
+      }
+      if (c < 0) {
+        observables_.push_back(name);
+        c = static_cast<int>(observables_.size()) - 1;
+      }
+      map.push_back(c);
+    }
+    obs_column_.push_back(std::move(map));
+  }
+  columns_.insert(columns_.end(), observables_.begin(), observables_.end());
+  out_ = std::fopen(file.c_str(), "wb");
+  if (!out_)
+    throw std::runtime_error(file.string() + ": cannot write metrics: " + std::strerror(errno));
+  std::string header;
+  for (const std::string& c : columns_) header += (header.empty() ? "" : ",") + csv_field(c);
+  header += '\n';
+  if (std::fwrite(header.data(), 1, header.size(), out_) != header.size() ||
+      std::fflush(out_) != 0) {
+    throw std::runtime_error(file.string() + ": writing metrics failed: " + std::strerror(errno));
+  }
+}
+
+MetricsWriter::~MetricsWriter() {
+  if (out_) std::fclose(out_);
+}
+
+void MetricsWriter::write(const World& world) {
+  const Terrain* road = progress_terrain(world);
+  const double time = world.step_count * world.settings.time_step;
+  buffer_.clear();
+  std::vector<std::string> obs(observables_.size());
+  for (std::size_t e = 0; e < world.layout.entities.size(); ++e) {
+    const EntitySlot& slot = world.layout.entities[e];
+    const Block b = slot.block;
+    const Eigen::Vector3d c =
+        b.count > 0 ? Eigen::Vector3d(world.state.p.middleCols(b.first, b.count).rowwise().mean())
+                    : Eigen::Vector3d::Zero();
+    buffer_ += std::to_string(world.step_count) + ",";
+    append_number(buffer_, time);
+    buffer_ += "," + csv_field(slot.name);
+    for (int d = 0; d < 3; ++d) {
+      buffer_ += ',';
+      append_number(buffer_, c[d]);
+    }
+    buffer_ += ',';
+    if (road) {
+      const Progress pr = road->progress(c);
+      append_number(buffer_, pr.along);
+      buffer_ += ',';
+      append_number(buffer_, pr.lateral);
+    } else {
+      buffer_ += ',';
+    }
+    buffer_ += ',';
+    append_number(buffer_, max_bond_stretch(world, static_cast<int>(e)));
+    for (auto& s : obs) s.clear();
+    if (e < obs_column_.size()) {
+      for (std::size_t k = 0; k < obs_column_[e].size(); ++k) {
+        std::string v;
+        append_number(v, slot.entity->observable(static_cast<int>(k)));
+        obs[obs_column_[e][k]] = v;
+      }
+    }
+    for (const std::string& s : obs) buffer_ += "," + s;
+    buffer_ += '\n';
+    ++rows_;
+  }
+  if (std::fwrite(buffer_.data(), 1, buffer_.size(), out_) != buffer_.size() ||
+      std::fflush(out_) != 0) {
+    throw std::runtime_error(file_.string() + ": writing metrics failed: " + std::strerror(errno));
+  }
+}
+
+}  // namespace sixmat::viz

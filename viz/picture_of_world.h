@@ -1,0 +1,48 @@
+// Pictures of a live World (what `sixmat run` draws for [output] image): its
+// particles with their part names, each entity's overlay lines as of its last
+// React, and tracks recorded while the world ran.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "camera.h"
+#include "renderer.h"
+#include "scene.h"
+#include "world.h"
+
+namespace sixmat::viz {
+
+/// Centroid paths of a World's entities, one point per record() call.
+class WorldTracks {
+ public:
+  void record(const World& world);
+  std::vector<Track> tracks(const World& world) const;
+
+ private:
+  std::vector<std::vector<Eigen::Vector3d>> points_;  // by entity slot
+};
+
+/// The world's particles (species as in trajectories: species_of), the
+/// entities' overlay lines, the given tracks; subtitle "step S, t = T".
+Scene scene_of_world(const World& world, const std::string& title, std::vector<Track> tracks = {});
+
+/// What a picture of a world needs besides the world.
+struct PictureSpec {
+  CameraSpec camera;
+  int width = 1200, height = 800;
+  RenderOptions render;
+  bool fit_terrain = true;  // fit the camera to the terrain too, not only the entities
+  std::string title;        // default: the entities' names and plugins
+};
+
+/// Draws `world` (with `tracks`) as a PNG. Throws NothingToDraw, or
+/// std::runtime_error naming the file when it cannot be written.
+void write_world_picture(const World& world, const std::vector<Track>& tracks,
+                         const std::filesystem::path& file, const PictureSpec& spec = {});
+
+/// "worm (inchworm)" or "worm (inchworm), r1 (roller)" for titles.
+std::string entities_title(const World& world);
+
+}  // namespace sixmat::viz

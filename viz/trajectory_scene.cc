@@ -1,0 +1,65 @@
+#include "trajectory_scene.h"
+
+#include <cstdio>
+
+namespace sixmat::viz {
+
+void FrameTracks::add(const XyzReader& reader, const XyzFrame& frame) {
+  const std::size_t entities = std::max<std::size_t>(reader.entity_names().size(), 1);
+  if (points_.size() < entities) points_.resize(entities);
+  std::vector<Eigen::Vector3d> sum(entities, Eigen::Vector3d::Zero());
+  std::vector<int> count(entities, 0);
+  for (int k = 0; k < frame.size(); ++k) {
+    const int e = frame.entity[k] < 0 ? 0 : frame.entity[k];
+    sum[e] += frame.pos.col(k);
+    ++count[e];
+  }
+  for (std::size_t e = 0; e < entities; ++e) {
+    if (count[e] > 0) points_[e].push_back(sum[e] / count[e]);
+  }
+}
+
+std::vector<Track> FrameTracks::tracks(const XyzReader& reader) const {
+  std::vector<Track> out;
+  for (std::size_t e = 0; e < points_.size(); ++e) {
+    Track t;
+    t.name = e < reader.entity_names().size() ? reader.entity_names()[e] : "particles";
+    t.colour = static_cast<int>(e);
+    t.points.resize(3, points_[e].size());
+    for (std::size_t k = 0; k < points_[e].size(); ++k) t.points.col(k) = points_[e][k];
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+Eigen::Matrix3Xd FrameTracks::all_points() const {
+  std::size_t n = 0;
+  for (const auto& p : points_) n += p.size();
+  Eigen::Matrix3Xd out(3, n);
+  std::size_t k = 0;
+  for (const auto& p : points_) {
+    for (const auto& x : p) out.col(k++) = x;
+  }
+  return out;
+}
+
+Scene scene_of_frame(const XyzReader& reader, const XyzFrame& frame, const std::string& title,
+                     std::vector<Track> tracks) {
+  Scene s;
+  s.species_names = reader.species_names();
+  s.pos.resize(3, frame.size() + reader.terrain().size());
+  s.pos.leftCols(frame.size()) = frame.pos;
+  s.pos.rightCols(reader.terrain().size()) = reader.terrain().pos;
+  s.species = frame.species;
+  s.species.insert(s.species.end(), reader.terrain().species.begin(),
+                   reader.terrain().species.end());
+  s.tracks = std::move(tracks);
+  s.title = title;
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "step %lld, t = %g", static_cast<long long>(frame.step),
+                frame.time);
+  s.subtitle = buf;
+  return s;
+}
+
+}  // namespace sixmat::viz

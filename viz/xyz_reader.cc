@@ -1,0 +1,251 @@
+#include "xyz_reader.h"
+
+#include <charconv>
+#include <cstring>
+
+namespace sixmat::viz {
+
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+
+/// Splits on blanks into `out` (views into `line`).
+void split_fields(const std::string& line, std::vector<std::string_view>& out) {
+  out.clear();
+  std::size_t k = 0;
+  while (k < line.size()) {
+    while (k < line.size() && is_space(line[k])) ++k;
+    const std::size_t start = k;
+    while (k < line.size() && !is_space(line[k])) ++k;
+    if (k > start) out.emplace_back(line.data() + start, k - start);
+  }
+}
+
+bool parse_double(std::string_view s, double& x) {
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+bool parse_int(std::string_view s, long long& x) {
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
+  return ec == std::errc() && ptr == s.data() + s.size();
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> parse_comment_line(const std::string& line) {
+  std::vector<std::pair<std::string, std::string>> out;
+  std::size_t k = 0;
+  while (k < line.size()) {
+    while (k < line.size() && is_space(line[k])) ++k;
+    std::string key;
+    while (k < line.size() && !is_space(line[k]) && line[k] != '=') key += line[k++];
+    if (key.empty()) {
+      ++k;
+      continue;
+    }
+    std::string value;
+    if (k < line.size() && line[k] == '=') {
+      ++k;
+      if (k < line.size() && line[k] == '"') {
+        ++k;
+        while (k < line.size() && line[k] != '"') value += line[k++];
+        ++k;  // closing quote
+      } else {
+        while (k < line.size() && !is_space(line[k])) value += line[k++];
+      }
+    }
+    out.emplace_back(std::move(key), std::move(value));
+  }
+  return out;
+}
+
+XyzReader::XyzReader(const std::filesystem::path& file) : file_(file), in_(file) {
+  if (!in_) throw XyzError(file.string() + ": cannot read trajectory: " + std::strerror(errno));
+}
+
+void XyzReader::fail(const std::string& message) const {
+  throw XyzError(file_.string() + ":" + std::to_string(line_number_) + ": " + message);
+}
+
+bool XyzReader::read_line() {
+  if (!std::getline(in_, line_)) return false;
+  ++line_number_;
+  return true;
+}
+
+int XyzReader::intern(Names& names, std::string_view name) {
+  if (names.last >= 0 && names.list[names.last] == name) return names.last;
+  std::string key(name);
+  auto it = names.index.find(key);
+  if (it == names.index.end()) {
+    it = names.index.emplace(key, static_cast<int>(names.list.size())).first;
+    names.list.push_back(std::move(key));
+  }
+  names.last = it->second;
+  return it->second;
+}
+
+XyzReader::Columns XyzReader::parse_properties(const std::string& value) const {
+  // name:type:ncols triples, e.g. species:S:1:pos:R:3.
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (start <= value.size()) {
+    const std::size_t colon = value.find(':', start);
+    parts.push_back(
+        value.substr(start, colon == std::string::npos ? std::string::npos : colon - start));
+    if (colon == std::string::npos) break;
+    start = colon + 1;
+  }
+  if (parts.size() % 3 != 0) fail("Properties='" + value + "' is not a list of name:type:columns");
+  Columns c;
+  for (std::size_t k = 0; k < parts.size(); k += 3) {
+    long long n = 0;
+    if (!parse_int(parts[k + 2], n) || n < 1 || n > 64) {
+      fail("Properties: '" + parts[k] + "' has a bad column count '" + parts[k + 2] + "'");
+    }
+    const std::string& name = parts[k];
+    const std::string& type = parts[k + 1];
+    auto want = [&](int& slot, const char* t, long long cols) {
+      if (type != t || n != cols) {
+        fail("Properties: '" + name + "' must be " + t + ":" + std::to_string(cols) + ", not " +
+             type + ":" + parts[k + 2]);
+      }
+      slot = c.count;
+    };
+    if (name == "species")
+      want(c.species, "S", 1);
+    else if (name == "part")
+      want(c.part, "S", 1);
+    else if (name == "pos")
+      want(c.pos, "R", 3);
+    else if (name == "vel" || name == "velo")
+      want(c.vel, "R", 3);
+    else if (name == "entity")
+      want(c.entity, "S", 1);
+    else if (name == "local")
+      want(c.local, "I", 1);
+    c.count += static_cast<int>(n);
+  }
+  if (c.species < 0 || c.pos < 0) fail("Properties='" + value + "' lacks species:S:1 or pos:R:3");
+  return c;
+}
+
+bool XyzReader::next(XyzFrame& frame) {
+  // The count line; blank lines between or after frames are tolerated.
+  do {
+    if (!read_line()) return false;
+  } while (line_.find_first_not_of(" \t\r") == std::string::npos);
+  std::vector<std::string_view> fields;
+  split_fields(line_, fields);
+  long long count = 0;
+  if (fields.size() != 1 || !parse_int(fields[0], count) || count < 0) {
+    fail("expected the particle count of frame " + std::to_string(frames_) + ", found '" + line_ +
+         "'");
+  }
+  const long long count_line = line_number_;
+  if (!read_line()) fail("frame " + std::to_string(frames_) + " ends before its comment line");
+
+  Columns cols{0, -1, 1, -1, -1, -1, 4};  // plain XYZ: species x y z
+  frame = XyzFrame{};
+  frame.index = frames_;
+  frame.line = count_line;
+  frame.step = frames_;
+  for (const auto& [key, value] : parse_comment_line(line_)) {
+    if (key == "Properties") {
+      cols = parse_properties(value);
+    } else if (key == "step") {
+      long long s = 0;
+      if (!parse_int(value, s)) fail("step='" + value + "' is not a whole number");
+      frame.step = s;
+    } else if (key == "time") {
+      if (!parse_double(value, frame.time)) fail("time='" + value + "' is not a number");
+    }
+  }
+
+  const bool keep_terrain = !terrain_seen_;
+  std::vector<double> tp;  // terrain positions of this frame, when kept
+  std::vector<int> tspecies;
+  frame.pos.resize(3, count);
+  frame.vel.setZero(3, count);
+  frame.species.reserve(count);
+  int n = 0;
+  for (long long row = 0; row < count; ++row) {
+    if (!read_line()) {
+      fail("frame " + std::to_string(frames_) + " (line " + std::to_string(count_line) +
+           ") ends after " + std::to_string(row) + " of its " + std::to_string(count) +
+           " particle rows");
+    }
+    split_fields(line_, fields);
+    if (static_cast<int>(fields.size()) != cols.count) {
+      fail("expected " + std::to_string(cols.count) + " columns, found " +
+           std::to_string(fields.size()));
+    }
+    const int sp = intern(species_, fields[cols.part >= 0 ? cols.part : cols.species]);
+    double x[3], v[3] = {0, 0, 0};
+    for (int d = 0; d < 3; ++d) {
+      if (!parse_double(fields[cols.pos + d], x[d])) {
+        fail("position '" + std::string(fields[cols.pos + d]) + "' is not a number");
+      }
+      if (cols.vel >= 0 && !parse_double(fields[cols.vel + d], v[d])) {
+        fail("velocity '" + std::string(fields[cols.vel + d]) + "' is not a number");
+      }
+    }
+    if (species_.list[sp] == "terrain") {
+      if (keep_terrain) {
+        tp.insert(tp.end(), x, x + 3);
+        tspecies.push_back(sp);
+      }
+      continue;
+    }
+    frame.pos.col(n) = Eigen::Vector3d(x[0], x[1], x[2]);
+    frame.vel.col(n) = Eigen::Vector3d(v[0], v[1], v[2]);
+    frame.species.push_back(sp);
+    frame.entity.push_back(cols.entity >= 0 ? intern(entities_, fields[cols.entity]) : -1);
+    long long local = row;
+    if (cols.local >= 0 && !parse_int(fields[cols.local], local)) {
+      fail("local index '" + std::string(fields[cols.local]) + "' is not a whole number");
+    }
+    frame.local.push_back(static_cast<int>(local));
+    ++n;
+  }
+  frame.pos.conservativeResize(3, n);
+  frame.vel.conservativeResize(3, n);
+  if (keep_terrain && !tspecies.empty()) {
+    terrain_.pos = Eigen::Map<const Eigen::Matrix3Xd>(tp.data(), 3, tspecies.size());
+    terrain_.species = std::move(tspecies);
+    terrain_seen_ = true;
+  }
+  ++frames_;
+  return true;
+}
+
+int XyzReader::count_frames(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw XyzError(file.string() + ": cannot read trajectory: " + std::strerror(errno));
+  std::string line;
+  long long line_number = 0;
+  int frames = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    long long count = 0;
+    std::vector<std::string_view> fields;
+    split_fields(line, fields);
+    if (fields.size() != 1 || !parse_int(fields[0], count) || count < 0) {
+      throw XyzError(file.string() + ":" + std::to_string(line_number) +
+                     ": expected the particle count of frame " + std::to_string(frames));
+    }
+    for (long long k = 0; k < count + 1; ++k) {
+      if (!std::getline(in, line)) {
+        throw XyzError(file.string() + ":" + std::to_string(line_number) + ": frame " +
+                       std::to_string(frames) + " is cut short");
+      }
+    }
+    line_number += count + 1;
+    ++frames;
+  }
+  return frames;
+}
+
+}  // namespace sixmat::viz

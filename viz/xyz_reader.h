@@ -1,0 +1,102 @@
+// Reading extended XYZ trajectories as sixmat writes them (trajectory_writer.h):
+// one frame at a time, so a long run's file never has to fit in memory.
+//
+//   <count>
+//   Properties=species:S:1:pos:R:3:vel:R:3:entity:S:1:local:I:1 step=.. time=.. terrain=T|F ..
+//   <species> <x> <y> <z> <vx> <vy> <vz> <entity> <local>      (count rows)
+//
+// Columns are found by name from Properties, so other extended XYZ files with
+// at least species and pos read too. When a `part:S:1` column is present it
+// names the particle's kind instead of species (so that species can hold a
+// chemical symbol, as ASE requires: "X" for sixmat's particles). Terrain rows (species "terrain")
+// appear in the first frame only unless the run asked for them in every frame; the reader keeps the
+// first frame's terrain and hands it out with every frame.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace sixmat::viz {
+
+/// A malformed file: the message starts with `file:line: `.
+class XyzError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The moving particles of one frame (rows other than terrain, in file order).
+struct XyzFrame {
+  int index = 0;             // 0 for the file's first frame
+  long long line = 0;        // line of the frame's count, for messages
+  std::int64_t step = 0;     // step=; the frame index when absent
+  double time = 0.0;         // time=; 0 when absent
+  Eigen::Matrix3Xd pos;      // positions (3 x n)
+  Eigen::Matrix3Xd vel;      // velocities (3 x n); zero when the file has none
+  std::vector<int> species;  // kind (part, else species): index into XyzReader::species_names() (n)
+  std::vector<int> entity;   // index into XyzReader::entity_names() (n); -1 when absent
+  std::vector<int> local;    // local index in the entity's block (n); row number when absent
+  int size() const { return static_cast<int>(pos.cols()); }
+};
+
+/// Static terrain rows, as first seen.
+struct XyzTerrain {
+  Eigen::Matrix3Xd pos;      // positions (3 x n)
+  std::vector<int> species;  // index into XyzReader::species_names() (n)
+  int size() const { return static_cast<int>(pos.cols()); }
+};
+
+class XyzReader {
+ public:
+  /// Opens `file`; throws XyzError naming it when it cannot be read.
+  explicit XyzReader(const std::filesystem::path& file);
+
+  /// Reads the next frame into `frame`; false at the end of the file.
+  /// Throws XyzError with file:line on a malformed or truncated frame.
+  bool next(XyzFrame& frame);
+
+  /// Terrain of the first frame that had any (empty before it is read).
+  const XyzTerrain& terrain() const { return terrain_; }
+  /// Names interned so far: species, then entity names, in order of first appearance.
+  const std::vector<std::string>& species_names() const { return species_.list; }
+  const std::vector<std::string>& entity_names() const { return entities_.list; }
+  const std::filesystem::path& file() const { return file_; }
+  int frames_read() const { return frames_; }
+
+  /// Number of frames in `file`, counted by skipping rows without parsing them.
+  static int count_frames(const std::filesystem::path& file);
+
+ private:
+  struct Columns {
+    int species = -1, part = -1, pos = -1, vel = -1, entity = -1, local = -1;
+    int count = 0;  // whitespace-separated fields per row
+  };
+  [[noreturn]] void fail(const std::string& message) const;
+  bool read_line();
+  Columns parse_properties(const std::string& value) const;
+  struct Names {
+    std::vector<std::string> list;
+    std::unordered_map<std::string, int> index;
+    int last = -1;  // rows of one entity are contiguous: the last hit is checked first
+  };
+  static int intern(Names& names, std::string_view name);
+
+  std::filesystem::path file_;
+  std::ifstream in_;
+  std::string line_;
+  long long line_number_ = 0;
+  int frames_ = 0;
+  XyzTerrain terrain_;
+  bool terrain_seen_ = false;
+  Names species_, entities_;
+};
+
+/// The `key=value` pairs of an extended XYZ comment line, quotes removed.
+std::vector<std::pair<std::string, std::string>> parse_comment_line(const std::string& line);
+
+}  // namespace sixmat::viz
