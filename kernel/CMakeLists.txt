@@ -7,6 +7,7 @@ target_include_directories(sixmat_plugin_api INTERFACE
 target_link_libraries(sixmat_plugin_api INTERFACE Eigen3::Eigen Boost::headers)
 target_compile_definitions(sixmat_plugin_api INTERFACE BOOST_DLL_USE_STD_FS)
 target_compile_features(sixmat_plugin_api INTERFACE cxx_std_20)
+set_target_properties(sixmat_plugin_api PROPERTIES EXPORT_NAME plugin_api)
 
 # The kernel: state, b, c, the static grid, the step, plugin loading, worlds.
 file(GLOB SIXMAT_KERNEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)

@@ -131,7 +131,8 @@ int run_command(const std::vector<std::string>& argv) {
         trajectory->write_frame(world);
       }
       if (recorder) {
-        PhaseTimer t(world.profile, Phase::Output);
+        PhaseTimer t(world.profile, Phase::Output, world.step_count % kProfileEvery == 0,
+                     static_cast<double>(kProfileEvery));
         recorder->after_step(world);
       }
       progress.update(s + 1);

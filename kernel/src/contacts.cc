@@ -87,12 +87,15 @@ void ContactCandidates::update(const State& state, const CollisionRules& rules,
       stale_[i] = 1;
     }
   }, 256);
+  bool rebuilt = false;
   for (int i = 0; i < n; ++i) {
     terrain_rebuilds_ += stale_[i];
+    rebuilt = rebuilt || stale_[i];
     stale_[i] = 0;
   }
   if (!rules.any_may_hit_moving()) {
     first_ = false;
+    if (rebuilt) count_entries();
     return;
   }
   bool rebuild = first_;
@@ -103,6 +106,7 @@ void ContactCandidates::update(const State& state, const CollisionRules& rules,
   }
   first_ = false;
   if (rebuild) rebuild_moving(state, rules, pool);
+  if (rebuilt || rebuild) count_entries();
 }
 
 void ContactCandidates::rebuild_moving(const State& state, const CollisionRules& rules,
@@ -167,11 +171,10 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
   }, 256);
 }
 
-std::size_t ContactCandidates::entries() const {
-  std::size_t e = 0;
-  for (const auto& r : terrain_rows_) e += r.size();
-  for (const auto& r : moving_rows_) e += r.size();
-  return e;
+void ContactCandidates::count_entries() {
+  entries_ = 0;
+  for (const auto& r : terrain_rows_) entries_ += r.size();
+  for (const auto& r : moving_rows_) entries_ += r.size();
 }
 
 std::size_t ContactCandidates::bytes() const {

@@ -29,13 +29,14 @@ class ContactCandidates {
   const std::vector<std::uint32_t>& terrain_row(int i) const { return terrain_rows_[i]; }
   double skin() const { return skin_; }
   /// Candidate entries over all rows (pairs whose distance is computed per step).
-  std::size_t entries() const;
+  std::size_t entries() const { return entries_; }
   std::size_t bytes() const;
   std::int64_t terrain_rebuilds() const { return terrain_rebuilds_; }
   std::int64_t moving_rebuilds() const { return moving_rebuilds_; }
 
  private:
   void rebuild_moving(const State& state, const CollisionRules& rules, ThreadPool& pool);
+  void count_entries();
 
   double skin_ = 0.5;
   bool first_ = true;
@@ -44,6 +45,7 @@ class ContactCandidates {
   std::vector<std::vector<std::uint32_t>> terrain_rows_;  // (moving) ascending global j
   std::vector<std::vector<std::uint32_t>> moving_rows_;   // (moving) ascending global j
   std::vector<std::uint8_t> stale_;                       // (moving) scratch flags
+  std::size_t entries_ = 0;  // candidates over all rows, kept current by update()
   std::int64_t terrain_rebuilds_ = 0;
   std::int64_t moving_rebuilds_ = 0;
 };

@@ -28,13 +28,21 @@ struct Profile {
   }
 };
 
-/// Times one phase into a profile.
+/// Steps whose phases are timed: one in kProfileEvery, the time scaled up.
+/// Reading the clock costs about 40 ns here, a tenth of a small scene's step.
+inline constexpr std::int64_t kProfileEvery = 16;
+
+/// Times one phase into a profile when `active` (a sampled step).
 class PhaseTimer {
  public:
-  PhaseTimer(Profile& profile, Phase phase)
-      : profile_(profile), phase_(phase), start_(std::chrono::steady_clock::now()) {}
+  PhaseTimer(Profile& profile, Phase phase, bool active = true, double weight = 1.0)
+      : profile_(profile), phase_(phase), active_(active), weight_(weight) {
+    if (active_) start_ = std::chrono::steady_clock::now();
+  }
   ~PhaseTimer() {
-    profile_.add(phase_, std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+    if (!active_) return;
+    const auto dt = std::chrono::steady_clock::now() - start_;
+    profile_.add(phase_, weight_ * std::chrono::duration<double>(dt).count());
   }
   PhaseTimer(const PhaseTimer&) = delete;
   PhaseTimer& operator=(const PhaseTimer&) = delete;
@@ -42,7 +50,9 @@ class PhaseTimer {
  private:
   Profile& profile_;
   Phase phase_;
-  std::chrono::steady_clock::time_point start_;
+  bool active_;
+  double weight_;
+  std::chrono::steady_clock::time_point start_{};
 };
 
 }  // namespace sixmat

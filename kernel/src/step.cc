@@ -41,14 +41,21 @@ void evaluate_reactions(World& world) {
   }
 }
 
+namespace {
+// Whether this step's phases are timed (see kProfileEvery).
+bool timed_step(const World& world) { return world.step_count % kProfileEvery == 0; }
+constexpr double kProfileWeight = static_cast<double>(kProfileEvery);
+}  // namespace
+
 void evaluate_forces(World& world) {
   State& st = world.state;
+  const bool timed = timed_step(world);
   {
-    PhaseTimer t(world.profile, Phase::BroadPhase);
+    PhaseTimer t(world.profile, Phase::BroadPhase, timed, kProfileWeight);
     world.contacts.update(st, world.collisions, world.grid, world.pool());
   }
   {
-    PhaseTimer t(world.profile, Phase::Bonds);
+    PhaseTimer t(world.profile, Phase::Bonds, timed, kProfileWeight);
     world.pool().parallel_for(st.moving, [&](int b, int e) {
       gather_bond_positions(world.bonds, st, b, e);
     }, 8192);
@@ -60,7 +67,7 @@ void evaluate_forces(World& world) {
     }, 1024);
   }
   {
-    PhaseTimer t(world.profile, Phase::Contacts);
+    PhaseTimer t(world.profile, Phase::Contacts, timed, kProfileWeight);
     world.pool().parallel_for(st.moving, [&](int b, int e) {
       compute_contact_forces(world.contacts, st, b, e, st.contact);
     }, 1024);
@@ -105,13 +112,14 @@ bool integrate_rows(State& st, double t, int begin, int end) {
 
 void step(World& world) {
   State& st = world.state;
+  const bool timed = timed_step(world);
   {
-    PhaseTimer t(world.profile, Phase::React);
+    PhaseTimer t(world.profile, Phase::React, timed, kProfileWeight);
     evaluate_reactions(world);
   }
   evaluate_forces(world);
   {
-    PhaseTimer t(world.profile, Phase::Integrate);
+    PhaseTimer t(world.profile, Phase::Integrate, timed, kProfileWeight);
     bool finite = integrate_rows(st, world.settings.time_step, 0, st.moving);
     if (!finite) {
       for (int i = 0; i < st.moving; ++i) {
@@ -121,7 +129,7 @@ void step(World& world) {
     }
   }
   {
-    PhaseTimer t(world.profile, Phase::Remember);
+    PhaseTimer t(world.profile, Phase::Remember, timed, kProfileWeight);
     evaluate_memory(world);
   }
   st.commit();
