@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "interrupt.h"
 #include "run_outputs.h"
 #include "run_summary.h"
 #include "step.h"
@@ -122,13 +123,26 @@ int run_command(const std::vector<std::string>& argv) {
   Progress progress(!quiet && ::isatty(STDERR_FILENO), steps);
   const auto t0 = Clock::now();
   int status = kOk;
+  install_interrupt_handlers();
   try {
-    if (trajectory) trajectory->write_frame(world);
+    if (trajectory) {
+      SignalsHeld held;
+      trajectory->write_frame(world);
+    }
     for (std::int64_t s = 0; s < steps; ++s) {
       step(world);
-      if (trajectory && (world.step_count % every == 0 || s + 1 == steps)) {
+      const bool stop = interrupt_requested();
+      if (trajectory && (world.step_count % every == 0 || s + 1 == steps || stop)) {
         PhaseTimer t(world.profile, Phase::Output);
+        SignalsHeld held;
         trajectory->write_frame(world);
+      }
+      if (stop) {
+        progress.finish();
+        std::fprintf(stderr, "sixmat: interrupted after step %lld; outputs flushed\n",
+                     static_cast<long long>(world.step_count));
+        status = kInterrupted;
+        break;
       }
       if (recorder) {
         PhaseTimer t(world.profile, Phase::Output, world.step_count % kProfileEvery == 0,
@@ -158,7 +172,7 @@ int run_command(const std::vector<std::string>& argv) {
       }
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sixmat: error: %s\n", e.what());
-      status = kRuntimeFailure;
+      if (status == kOk) status = kRuntimeFailure;
     }
   }
   if (status == kOk && !dump_file.empty()) {

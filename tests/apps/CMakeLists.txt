@@ -174,3 +174,10 @@ sixmat_app_test(missing_file.check CODE 2
 sixmat_app_test(missing_file.run CODE 2
   CONTAINS "sixmat: error: ${SIXMAT_APP_OUT}/no_such_world.toml: cannot open the world file"
   RUN run ${SIXMAT_APP_OUT}/no_such_world.toml --quiet)
+
+# --- SIGINT: whole frames, outputs flushed, exit 130 ---------------------------
+add_test(NAME app.interrupt.whole_frames
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh ${SIXMAT_BIN} ${SIXMAT_DATA}/good_interrupt.toml
+          ${SIXMAT_APP_OUT}/interrupt)
+set_tests_properties(app.interrupt.whole_frames PROPERTIES TIMEOUT 60
+  ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")

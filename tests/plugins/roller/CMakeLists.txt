@@ -15,3 +15,5 @@ sixmat_add_test(roller_motion_test SOURCES motion_test.cc
   LIBS sixmat_roller_core sixmat_roller_test_scenes)
 sixmat_add_test(roller_dense_test SOURCES dense_test.cc
   LIBS sixmat_roller_core sixmat_terrain_core sixmat_roller_test_scenes)
+sixmat_add_test(roller_rough_road_test SOURCES rough_road_test.cc
+  LIBS sixmat_roller_core sixmat_terrain_core sixmat_roller_test_scenes)

@@ -1,0 +1,26 @@
+// SIGINT and SIGTERM during `sixmat run`: the first asks the run to stop after
+// the current step (outputs flushed, exit 130); a second ends the process at
+// once. Output writes hold the signals back, so files keep whole frames.
+#pragma once
+
+namespace sixmat::cli {
+
+/// Installs the handlers (once per process).
+void install_interrupt_handlers();
+/// True once a first SIGINT or SIGTERM has arrived.
+bool interrupt_requested();
+
+/// Holds SIGINT and SIGTERM back while it lives (delivered at its end), so a
+/// second signal cannot cut a frame in half.
+class SignalsHeld {
+ public:
+  SignalsHeld();
+  ~SignalsHeld();
+  SignalsHeld(const SignalsHeld&) = delete;
+  SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+ private:
+  unsigned long long saved_[16];  // room for a sigset_t without including <signal.h> here
+};
+
+}  // namespace sixmat::cli
