@@ -13,9 +13,13 @@
 // that point's height minus 3 (riding, the axle sits about 4.4 above it; 3
 // below it, the roller has broken through the road). progress() returns the
 // nearest point on the whole polyline, so at a hairpin it can jump to the
-// other arm; a one-step change of more than kArmJump rings is counted as such
-// a jump and ends the run (corner-cutting inside the first curve's apex moves
-// it by at most ~4 rings; neighbouring arms are 8 or more rings apart).
+// other arm (the two arms' rings overlap, and the roller can drive across the
+// hairpin's inside). A one-step change of more than kArmJump rings is taken as
+// such a crossing and ends the run, "along" credited up to the step before:
+// cutting the first curve's apex moves progress() by at most ~4 rings, while
+// the arms are 8 or more rings apart where they are within reach. A run also
+// ends when the roller leaves the road (no blow-up is asserted off the road:
+// section 7). The printed "steps" are the steps on the road.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -96,27 +100,30 @@ Eigen::Vector3d centre_at(double along) {
   return rough_road_centre(s) + t * (rough_road_centre(s + 1) - rough_road_centre(s));
 }
 
-bool on_road(const Eigen::Vector3d& x, double along) {
-  const Eigen::Vector3d c = centre_at(along);
-  const double lateral = std::hypot(x.x() - c.x(), x.z() - c.z());
-  return lateral < kRoadHalfWidth && x.y() > c.y() - kBelowRoad;
-}
-
-enum class End { Steps, LeftRoad, ArmJump, NaN };
+enum class End { Steps, OffEdge, BrokeThrough, CrossedArms, NaN };
 
 const char* end_name(End e) {
   switch (e) {
-    case End::Steps: return "steps";
-    case End::LeftRoad: return "left road";
-    case End::ArmJump: return "arm jump";
+    case End::Steps: return "all steps";
+    case End::OffEdge: return "off edge";
+    case End::BrokeThrough: return "broke through";
+    case End::CrossedArms: return "crossed arms";
     case End::NaN: return "NaN";
   }
   return "?";
 }
 
-struct Run {
+// Why x is not on the road at `along` (End::Steps when it is).
+End off_road(const Eigen::Vector3d& x, double along) {
+  const Eigen::Vector3d c = centre_at(along);
+  if (std::hypot(x.x() - c.x(), x.z() - c.z()) >= kRoadHalfWidth) return End::OffEdge;
+  if (x.y() <= c.y() - kBelowRoad) return End::BrokeThrough;
+  return End::Steps;
+}
+
+struct Outcome {
   double start_along = 0.0;
-  double max_along = 0.0;    // over the steps on the road, before any arm jump
+  double max_along = 0.0;    // over the steps on the road
   double end_along = 0.0;    // at the last step on the road
   double max_stretch = 0.0;  // over the steps on the road
   int steps_on_road = 0;     // steps taken before the run ended
@@ -124,57 +131,58 @@ struct Run {
 };
 
 // Steps up to `steps` times, ending early when the roller leaves the road,
-// progress() jumps arms, or a NaN appears (checked while on the road only).
-Run drive(World& w, const RoughRoad& road, int steps) {
+// progress() jumps to the other arm of a hairpin, or a NaN appears (so NaN is
+// looked for while on the road only).
+Outcome drive(World& w, const RoughRoad& road, int steps) {
   const Bonds bonds = roller_bonds(w);
-  Run run;
-  run.start_along = run.max_along = run.end_along = road.progress(axle_centre(w)).along;
-  double last = run.start_along;
+  Outcome out;
+  out.start_along = out.max_along = out.end_along = road.progress(axle_centre(w)).along;
+  double last = out.start_along;
   for (int s = 1; s <= steps; ++s) {
     step(w);
     if (!all_finite(w)) {
-      run.end = End::NaN;
+      out.end = End::NaN;
       break;
     }
     const Eigen::Vector3d x = axle_centre(w);
     const double along = road.progress(x).along;
     if (std::abs(along - last) > kArmJump) {
-      run.end = End::ArmJump;
+      out.end = End::CrossedArms;
       break;
     }
-    if (!on_road(x, along)) {
-      run.end = End::LeftRoad;
-      break;
-    }
+    out.end = off_road(x, along);
+    if (out.end != End::Steps) break;
     last = along;
-    run.steps_on_road = s;
-    run.end_along = along;
-    run.max_along = std::max(run.max_along, along);
-    run.max_stretch = std::max(run.max_stretch, max_bond_stretch(w, bonds));
+    out.steps_on_road = s;
+    out.end_along = along;
+    out.max_along = std::max(out.max_along, along);
+    out.max_stretch = std::max(out.max_stretch, max_bond_stretch(w, bonds));
   }
-  return run;
+  return out;
 }
 
 class RollerRoughRoad : public ::testing::TestWithParam<const char*> {};
 
 // From section 5's placement: at least 3 rings in 500 steps (the first 500
-// steps stay before the first hairpin, so progress() cannot jump arms), on
-// the road throughout, no NaN, bonds within 3 of rest.
+// steps do not cross between the first hairpin's arms; measured, they end at
+// the first curve's apex, ring 15), no NaN, bonds within 3 of rest while on
+// the road.
 TEST_P(RollerRoughRoad, MovesAlongTheRoadFromTheDefaultStart) {
   auto roller = make_roller(GetParam());
   auto w = road_world(roller, 0.0, 0.0);
   const RoughRoad road;
-  const Run run = drive(*w, road, 500);
-  std::printf("  %s rim: along %.2f -> %.2f (max %.2f) rings in %d steps, max stretch %.3f, %s\n",
-              GetParam(), run.start_along, run.end_along, run.max_along, run.steps_on_road,
-              run.max_stretch, end_name(run.end));
-  ::testing::Test::RecordProperty("start_along", std::to_string(run.start_along));
-  ::testing::Test::RecordProperty("max_along_500", std::to_string(run.max_along));
-  ::testing::Test::RecordProperty("max_stretch_500", std::to_string(run.max_stretch));
-  EXPECT_NE(run.end, End::NaN);
-  EXPECT_NE(run.end, End::ArmJump);
-  EXPECT_GE(run.max_along - run.start_along, 3.0);
-  EXPECT_LT(run.max_stretch, 3.0);
+  const Outcome out = drive(*w, road, 500);
+  std::printf("  %s rim: along %.2f -> %.2f (max %.2f) rings, %d steps on the road (%s), "
+              "max stretch %.3f\n",
+              GetParam(), out.start_along, out.end_along, out.max_along, out.steps_on_road,
+              end_name(out.end), out.max_stretch);
+  ::testing::Test::RecordProperty("start_along", std::to_string(out.start_along));
+  ::testing::Test::RecordProperty("max_along_500", std::to_string(out.max_along));
+  ::testing::Test::RecordProperty("max_stretch_500", std::to_string(out.max_stretch));
+  EXPECT_NE(out.end, End::NaN) << "step " << out.steps_on_road + 1;
+  EXPECT_NE(out.end, End::CrossedArms) << "step " << out.steps_on_road + 1;
+  EXPECT_GE(out.max_along - out.start_along, 3.0);
+  EXPECT_LT(out.max_stretch, 3.0);
 }
 
 // 24 starts: x offsets {-1, -0.5, 0, 0.5, 1, 1.5} from section 5's position
@@ -190,18 +198,18 @@ TEST_P(RollerRoughRoad, ReportsHowFarItGetsFromASpreadOfStarts) {
   int past_17 = 0, past_30 = 0, nans = 0;
   std::printf("  %s rim, %d steps at most:\n", GetParam(), kSteps);
   std::printf("    %5s %5s  %6s %7s %7s  %6s  %s\n", "dx", "yaw", "start", "max", "end", "steps",
-              "ended (max stretch)");
+              "ended by (max stretch)");
   for (double dx : offsets) {
     for (double yaw : yaws) {
       auto roller = make_roller(GetParam());
       auto w = road_world(roller, dx, yaw);
-      const Run run = drive(*w, road, kSteps);
-      past_17 += run.max_along > 17.0 ? 1 : 0;
-      past_30 += run.max_along > 30.0 ? 1 : 0;
-      nans += run.end == End::NaN ? 1 : 0;
-      std::printf("    %5.1f %5.1f  %6.2f %7.2f %7.2f  %6d  %s (%.2f)\n", dx, yaw, run.start_along,
-                  run.max_along, run.end_along, run.steps_on_road, end_name(run.end),
-                  run.max_stretch);
+      const Outcome out = drive(*w, road, kSteps);
+      past_17 += out.max_along > 17.0 ? 1 : 0;
+      past_30 += out.max_along > 30.0 ? 1 : 0;
+      nans += out.end == End::NaN ? 1 : 0;
+      std::printf("    %5.1f %5.1f  %6.2f %7.2f %7.2f  %6d  %s (%.2f)\n", dx, yaw,
+                  out.start_along, out.max_along, out.end_along, out.steps_on_road,
+                  end_name(out.end), out.max_stretch);
     }
   }
   std::printf("  %s rim: %d of 24 past ring 17, %d of 24 past ring 30\n", GetParam(), past_17,
