@@ -1,5 +1,19 @@
 # Speed figures of the kernel (issue 2, "Speed"). The scenes and the dense
 # twin live in the test-support library, so bench/ is added after tests/.
+
+# product_bench: the paper's scenes through the whole product (plugin loader,
+# world files of worlds/, build_world, sixmat::step on one thread); needs no
+# test support. Ends with a Markdown summary table.
+add_executable(product_bench product_bench.cc)
+target_link_libraries(product_bench PRIVATE sixmat::kernel benchmark::benchmark)
+target_compile_definitions(product_bench PRIVATE
+  SIXMAT_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+foreach(plugin sixmat_terrain sixmat_inchworm sixmat_roller)
+  if(TARGET ${plugin})
+    add_dependencies(product_bench ${plugin})
+  endif()
+endforeach()
+
 if(NOT TARGET sixmat_test_support)
   message(STATUS "bench: sixmat_test_support not built (SIXMAT_BUILD_TESTS=OFF?); skipping benchmarks")
   return()

@@ -1,0 +1,350 @@
+// Speed of the whole product on the paper's scenes (issue 2, "Speed"): the
+// world files of worlds/ read by read_world_file through the real plugin
+// loader (PluginRegistry on PluginRegistry::default_search_path({}), which
+// holds the build tree's plugin folder), built by build_world, and stepped by
+// sixmat::step on one thread (World::set_threads(1)), React (R) and Remember
+// (M) of the plugins included. Every iteration is one sixmat::step.
+//
+// A world is warmed up by kWarmupSteps steps before any timing. A scene with
+// a restart period is built anew from its world file, outside the timing,
+// once its world has taken that many steps since its initial state (so the
+// timed steps of Roller on Rough Road are those between steps 200 and 400 of
+// every run, while it is still on the road, and Roller on the flat road stays
+// on its road); the new world is warmed up again, outside the timing.
+//
+// The machine is shared, so the closing Markdown table gives medians over the
+// repetitions of this run (3 unless --benchmark_repetitions says otherwise,
+// interleaved at random) of steps per second of per-thread CPU time.
+//
+// Flags: Google Benchmark's, and, for instruction counts,
+//   valgrind --tool=callgrind --instr-atstart=no bench/product_bench
+//       --callgrind_steps=2000 --scene=inchworm_rough_road
+// (one command line),
+// which runs exactly that many steps of the scene (restarts and warm-ups
+// uninstrumented) and no benchmark; Ir / steps is the instructions per step.
+
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#if __has_include(<valgrind/callgrind.h>)
+#include <valgrind/callgrind.h>
+#else
+#define CALLGRIND_START_INSTRUMENTATION
+#define CALLGRIND_STOP_INSTRUMENTATION
+#endif
+
+#include "input_error.h"
+#include "plugin_library.h"
+#include "step.h"
+#include "world_loader.h"
+
+#ifndef SIXMAT_WORLDS_DIR
+#error "SIXMAT_WORLDS_DIR (the worlds/ folder) must be defined"
+#endif
+
+namespace {
+
+using sixmat::World;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kWarmupSteps = 200;
+
+struct SceneSpec {
+  const char* name;           // benchmark name and --scene value
+  const char* file;           // in worlds/
+  const char* label;          // for the table
+  double target;              // steps/s
+  std::int64_t restart_every; // world steps since the initial state; 0 = never
+};
+
+const SceneSpec kScenes[] = {
+    {"inchworm_rough_road", "inchworm_rough_road.toml", "Inchworm on Rough Road", 150000.0, 0},
+    {"roller_flat", "roller_flat.toml", "Roller on the flat road (restart every 1,500 steps)",
+     60000.0, 1500},
+    {"roller_rough_road", "roller_rough_road.toml",
+     "Roller on Rough Road (restart every 400 steps)", 60000.0, 400},
+};
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// One scene of the product: its registry (the plugin libraries), its checked
+// definition and the world built from it.
+class ProductScene {
+ public:
+  explicit ProductScene(const SceneSpec& spec)
+      : spec_(spec),
+        registry_(std::make_unique<sixmat::PluginRegistry>(
+            sixmat::PluginRegistry::default_search_path({}))) {
+    const std::filesystem::path file = std::filesystem::path(SIXMAT_WORLDS_DIR) / spec.file;
+    const auto t0 = Clock::now();
+    def_ = sixmat::read_world_file(file, *registry_);
+    read_seconds_ = seconds_since(t0);
+    def_.simulation.threads = 1;  // no pool of every core, even briefly
+    restart();
+  }
+
+  World& world() { return *world_; }
+  const World& world() const { return *world_; }
+  double read_seconds() const { return read_seconds_; }
+  double build_seconds() const { return build_seconds_; }
+  int restarts() const { return restarts_; }
+
+  /// A fresh world from the definition, warmed up.
+  void restart() {
+    world_.reset();
+    const auto t0 = Clock::now();
+    world_ = sixmat::build_world(def_);
+    build_seconds_ = seconds_since(t0);
+    world_->set_threads(1);
+    sixmat::run(*world_, kWarmupSteps);
+    ++restarts_;
+  }
+
+  /// True when the world has reached its restart period.
+  bool due() const { return spec_.restart_every > 0 && world_->step_count >= spec_.restart_every; }
+
+ private:
+  SceneSpec spec_;
+  std::unique_ptr<sixmat::PluginRegistry> registry_;  // outlives the world (declared first)
+  sixmat::WorldDefinition def_;
+  std::unique_ptr<World> world_;
+  double read_seconds_ = 0.0;
+  double build_seconds_ = 0.0;
+  int restarts_ = -1;  // the first build is not a restart
+};
+
+ProductScene& cached_scene(const SceneSpec& spec) {
+  static std::map<std::string, std::unique_ptr<ProductScene>> cache;
+  std::unique_ptr<ProductScene>& s = cache[spec.name];
+  if (!s) s = std::make_unique<ProductScene>(spec);
+  return *s;
+}
+
+// One iteration = one sixmat::step of the scene's world.
+void bm_product(benchmark::State& bs, const SceneSpec* spec) {
+  ProductScene* sc = nullptr;
+  try {
+    sc = &cached_scene(*spec);
+  } catch (const std::exception& e) {
+    bs.SkipWithError(e.what());
+    return;
+  }
+  const int restarts0 = sc->restarts();
+  int diverged = 0;
+  for (auto _ : bs) {
+    if (sc->due()) {
+      bs.PauseTiming();
+      sc->restart();
+      bs.ResumeTiming();
+    }
+    try {
+      sixmat::step(sc->world());
+    } catch (const sixmat::SimulationError&) {
+      // Should not happen within the restart period; a fresh world keeps going.
+      bs.PauseTiming();
+      sc->restart();
+      ++diverged;
+      bs.ResumeTiming();
+    }
+  }
+  const World& w = sc->world();
+  bs.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(bs.iterations()), benchmark::Counter::kIsRate);
+  bs.counters["moving"] = w.moving();
+  bs.counters["static"] = w.size() - w.moving();
+  bs.counters["pairs"] = static_cast<double>(w.bonds.entries() + w.contacts.entries());
+  bs.counters["restarts"] = sc->restarts() - restarts0;
+  bs.counters["diverged"] = diverged;
+  bs.counters["read_s"] = sc->read_seconds();
+  bs.counters["build_s"] = sc->build_seconds();
+}
+
+// ---------------------------------------------------------------------------
+// The summary: medians of this run's repetitions, in a Markdown table.
+
+class SummaryReporter : public benchmark::ConsoleReporter {
+ public:
+  explicit SummaryReporter(OutputOptions options) : ConsoleReporter(options) {}
+
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      if (r.run_type != Run::RT_Iteration || r.error_occurred || r.iterations == 0) continue;
+      Sample s;
+      s.steps_per_cpu_s = static_cast<double>(r.iterations) / r.cpu_accumulated_time;
+      s.steps_per_wall_s = static_cast<double>(r.iterations) / r.real_accumulated_time;
+      samples_[r.run_name.function_name].push_back(s);
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+
+  /// Median steps/s of per-thread CPU time (or wall time); NaN if not run.
+  double median(const std::string& name, bool wall) const {
+    auto it = samples_.find(name);
+    if (it == samples_.end() || it->second.empty()) return NAN;
+    std::vector<double> v;
+    for (const Sample& s : it->second) v.push_back(wall ? s.steps_per_wall_s : s.steps_per_cpu_s);
+    std::sort(v.begin(), v.end());
+    const std::size_t k = v.size() / 2;
+    return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
+  }
+  std::size_t repetitions(const std::string& name) const {
+    auto it = samples_.find(name);
+    return it == samples_.end() ? 0 : it->second.size();
+  }
+
+ private:
+  struct Sample {
+    double steps_per_cpu_s = 0.0;
+    double steps_per_wall_s = 0.0;
+  };
+  std::map<std::string, std::vector<Sample>> samples_;
+};
+
+// 1234567.8 -> "1,234,568"; NaN -> "not run".
+std::string grouped(double x) {
+  if (!std::isfinite(x)) return "not run";
+  std::string digits = std::to_string(static_cast<long long>(std::llround(x)));
+  std::string out;
+  const int n = static_cast<int>(digits.size());
+  for (int k = 0; k < n; ++k) {
+    out += digits[k];
+    if (digits[k] != '-' && (n - 1 - k) % 3 == 0 && k != n - 1) out += ',';
+  }
+  return out;
+}
+
+void print_summary(const SummaryReporter& rep) {
+  std::printf("\n<!-- product_bench summary: medians of %zu repetitions, one thread -->\n",
+              rep.repetitions(kScenes[0].name));
+  std::printf("| scene | steps/s | target | met? |\n");
+  std::printf("|---|---:|---|---|\n");
+  for (const SceneSpec& s : kScenes) {
+    const double k = rep.median(s.name, false);
+    const char* met = !std::isfinite(k) ? "n/a" : k >= s.target ? "yes" : "**no**";
+    std::printf("| %s | %s | >= %s steps/s | %s |\n", s.label, grouped(k).c_str(),
+                grouped(s.target).c_str(), met);
+  }
+  std::printf(
+      "\nsteps/s are medians of per-thread CPU time (the machine is shared); wall-clock medians:");
+  for (const SceneSpec& s : kScenes) {
+    std::printf(" %s %s;", s.name, grouped(rep.median(s.name, true)).c_str());
+  }
+  std::printf("\n");
+}
+
+// ---------------------------------------------------------------------------
+// --callgrind_steps=N --scene=NAME: exactly N instrumented steps.
+
+bool flag_value(int argc, char** argv, const std::string& flag, std::string& value) {
+  const std::string prefix = flag + "=";
+  for (int k = 1; k < argc; ++k) {
+    const std::string a = argv[k];
+    if (a.rfind(prefix, 0) == 0) {
+      value = a.substr(prefix.size());
+      return true;
+    }
+  }
+  return false;
+}
+
+bool has_flag(int argc, char** argv, const std::string& flag) {
+  for (int k = 1; k < argc; ++k) {
+    if (std::string(argv[k]).rfind(flag, 0) == 0) return true;
+  }
+  return false;
+}
+
+int callgrind_run(const std::string& steps_text, const std::string& scene) {
+  char* end = nullptr;
+  const long long steps = std::strtoll(steps_text.c_str(), &end, 10);
+  if (end == steps_text.c_str() || *end != '\0' || steps < 0) {
+    std::fprintf(stderr, "product_bench: bad --callgrind_steps=%s\n", steps_text.c_str());
+    return 2;
+  }
+  const SceneSpec* spec = nullptr;
+  for (const SceneSpec& s : kScenes) {
+    if (scene == s.name) spec = &s;
+  }
+  if (!spec) {
+    std::fprintf(stderr, "product_bench: unknown --scene=%s (", scene.c_str());
+    for (const SceneSpec& s : kScenes) std::fprintf(stderr, " %s", s.name);
+    std::fprintf(stderr, " )\n");
+    return 2;
+  }
+  try {
+    ProductScene sc(*spec);
+    const auto t0 = Clock::now();
+    // Switching instrumentation flushes valgrind's code cache: only around restarts.
+    CALLGRIND_START_INSTRUMENTATION;
+    for (long long k = 0; k < steps; ++k) {
+      if (sc.due()) {
+        CALLGRIND_STOP_INSTRUMENTATION;
+        sc.restart();
+        CALLGRIND_START_INSTRUMENTATION;
+      }
+      sixmat::step(sc.world());
+    }
+    CALLGRIND_STOP_INSTRUMENTATION;
+    std::printf("%s: %lld steps (%d restarts) in %.3f s wall\n", spec->name, steps, sc.restarts(),
+                seconds_since(t0));
+  } catch (const sixmat::InputError& e) {
+    std::fprintf(stderr, "product_bench: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "product_bench: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string steps_text;
+  if (flag_value(argc, argv, "--callgrind_steps", steps_text)) {
+    std::string scene = kScenes[0].name;
+    flag_value(argc, argv, "--scene", scene);
+    return callgrind_run(steps_text, scene);
+  }
+
+  for (const SceneSpec& s : kScenes) {
+    benchmark::RegisterBenchmark(s.name, bm_product, &s);
+  }
+
+  // Defaults first, so that the caller's flags (parsed later) win.
+  std::vector<char*> args{argv[0]};
+  std::string reps = "--benchmark_repetitions=3";
+  std::string interleave = "--benchmark_enable_random_interleaving=true";
+  args.push_back(reps.data());
+  args.push_back(interleave.data());
+  for (int k = 1; k < argc; ++k) args.push_back(argv[k]);
+  int n = static_cast<int>(args.size());
+  args.push_back(nullptr);
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+  // A reporter handed to RunSpecifiedBenchmarks does not read --benchmark_color
+  // itself: colour only on a terminal and unless switched off.
+  int options = benchmark::ConsoleReporter::OO_Tabular;
+  if (isatty(STDOUT_FILENO) && !has_flag(argc, argv, "--benchmark_color=false")) {
+    options |= benchmark::ConsoleReporter::OO_Color;
+  }
+  SummaryReporter reporter(static_cast<benchmark::ConsoleReporter::OutputOptions>(options));
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::fflush(stdout);
+  print_summary(reporter);
+  benchmark::Shutdown();
+  return 0;
+}
