@@ -30,10 +30,15 @@
 #include "dense_reference.h"
 #include "scenes.h"
 #include "step.h"
+#include "summary_reporter.h"
 
 namespace {
 
 using sixmat::World;
+using sixmat::bench::fixed;
+using sixmat::bench::grouped;
+using sixmat::bench::met;
+using sixmat::bench::SummaryReporter;
 using sixmat::testing::DenseReference;
 using Clock = std::chrono::steady_clock;
 
@@ -214,78 +219,6 @@ std::string dense_name(Kind k, int terrain, DenseReference::Rows rows) {
          "/terrain:" + std::to_string(terrain);
 }
 std::string build_name(int terrain) { return "terrain_build/terrain:" + std::to_string(terrain); }
-
-class SummaryReporter : public benchmark::ConsoleReporter {
- public:
-  explicit SummaryReporter(OutputOptions options) : ConsoleReporter(options) {}
-
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      if (r.run_type != Run::RT_Iteration || r.error_occurred || r.iterations == 0) continue;
-      Sample s;
-      s.seconds_per_iteration = r.cpu_accumulated_time / static_cast<double>(r.iterations);
-      s.wall_seconds_per_iteration = r.real_accumulated_time / static_cast<double>(r.iterations);
-      for (const auto& [name, c] : r.counters) s.counters[name] = c.value;
-      samples_[r.run_name.function_name].push_back(s);
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-
-  /// Median of counter `c`, or of CPU ("seconds") or wall ("wall_seconds") time per
-  /// iteration; NaN if not run.
-  double median(const std::string& name, const std::string& c) const {
-    auto it = samples_.find(name);
-    if (it == samples_.end()) return NAN;
-    std::vector<double> v;
-    for (const Sample& s : it->second) {
-      if (c == "seconds") {
-        v.push_back(s.seconds_per_iteration);
-      } else if (c == "wall_seconds") {
-        v.push_back(s.wall_seconds_per_iteration);
-      } else if (auto f = s.counters.find(c); f != s.counters.end()) {
-        v.push_back(f->second);
-      }
-    }
-    if (v.empty()) return NAN;
-    std::sort(v.begin(), v.end());
-    const std::size_t k = v.size() / 2;
-    return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
-  }
-  std::size_t repetitions(const std::string& name) const {
-    auto it = samples_.find(name);
-    return it == samples_.end() ? 0 : it->second.size();
-  }
-
- private:
-  struct Sample {
-    double seconds_per_iteration = 0.0;  // per-thread CPU time
-    double wall_seconds_per_iteration = 0.0;
-    std::map<std::string, double> counters;
-  };
-  std::map<std::string, std::vector<Sample>> samples_;
-};
-
-// 1234567.8 -> "1,234,568"; NaN -> "not run".
-std::string grouped(double x) {
-  if (!std::isfinite(x)) return "not run";
-  std::string digits = std::to_string(static_cast<long long>(std::llround(x)));
-  std::string out;
-  const int n = static_cast<int>(digits.size());
-  for (int k = 0; k < n; ++k) {
-    out += digits[k];
-    if (digits[k] != '-' && (n - 1 - k) % 3 == 0 && k != n - 1) out += ',';
-  }
-  return out;
-}
-
-std::string fixed(double x, int decimals) {
-  if (!std::isfinite(x)) return "not run";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  return buf;
-}
-
-const char* met(bool known, bool ok) { return !known ? "n/a" : ok ? "yes" : "**no**"; }
 
 void print_summary(const SummaryReporter& rep) {
   using Rows = DenseReference::Rows;

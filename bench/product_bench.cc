@@ -47,6 +47,7 @@
 #include "input_error.h"
 #include "plugin_library.h"
 #include "step.h"
+#include "summary_reporter.h"
 #include "world_loader.h"
 
 #ifndef SIXMAT_WORLDS_DIR
@@ -56,6 +57,9 @@
 namespace {
 
 using sixmat::World;
+using sixmat::bench::grouped;
+using sixmat::bench::met;
+using sixmat::bench::SummaryReporter;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kWarmupSteps = 200;
@@ -175,72 +179,20 @@ void bm_product(benchmark::State& bs, const SceneSpec* spec) {
 // ---------------------------------------------------------------------------
 // The summary: medians of this run's repetitions, in a Markdown table.
 
-class SummaryReporter : public benchmark::ConsoleReporter {
- public:
-  explicit SummaryReporter(OutputOptions options) : ConsoleReporter(options) {}
-
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      if (r.run_type != Run::RT_Iteration || r.error_occurred || r.iterations == 0) continue;
-      Sample s;
-      s.steps_per_cpu_s = static_cast<double>(r.iterations) / r.cpu_accumulated_time;
-      s.steps_per_wall_s = static_cast<double>(r.iterations) / r.real_accumulated_time;
-      samples_[r.run_name.function_name].push_back(s);
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-
-  /// Median steps/s of per-thread CPU time (or wall time); NaN if not run.
-  double median(const std::string& name, bool wall) const {
-    auto it = samples_.find(name);
-    if (it == samples_.end() || it->second.empty()) return NAN;
-    std::vector<double> v;
-    for (const Sample& s : it->second) v.push_back(wall ? s.steps_per_wall_s : s.steps_per_cpu_s);
-    std::sort(v.begin(), v.end());
-    const std::size_t k = v.size() / 2;
-    return v.size() % 2 ? v[k] : 0.5 * (v[k - 1] + v[k]);
-  }
-  std::size_t repetitions(const std::string& name) const {
-    auto it = samples_.find(name);
-    return it == samples_.end() ? 0 : it->second.size();
-  }
-
- private:
-  struct Sample {
-    double steps_per_cpu_s = 0.0;
-    double steps_per_wall_s = 0.0;
-  };
-  std::map<std::string, std::vector<Sample>> samples_;
-};
-
-// 1234567.8 -> "1,234,568"; NaN -> "not run".
-std::string grouped(double x) {
-  if (!std::isfinite(x)) return "not run";
-  std::string digits = std::to_string(static_cast<long long>(std::llround(x)));
-  std::string out;
-  const int n = static_cast<int>(digits.size());
-  for (int k = 0; k < n; ++k) {
-    out += digits[k];
-    if (digits[k] != '-' && (n - 1 - k) % 3 == 0 && k != n - 1) out += ',';
-  }
-  return out;
-}
-
 void print_summary(const SummaryReporter& rep) {
   std::printf("\n<!-- product_bench summary: medians of %zu repetitions, one thread -->\n",
               rep.repetitions(kScenes[0].name));
   std::printf("| scene | steps/s | target | met? |\n");
   std::printf("|---|---:|---|---|\n");
   for (const SceneSpec& s : kScenes) {
-    const double k = rep.median(s.name, false);
-    const char* met = !std::isfinite(k) ? "n/a" : k >= s.target ? "yes" : "**no**";
+    const double k = rep.median_rate(s.name, false);
     std::printf("| %s | %s | >= %s steps/s | %s |\n", s.label, grouped(k).c_str(),
-                grouped(s.target).c_str(), met);
+                grouped(s.target).c_str(), met(std::isfinite(k), k >= s.target));
   }
   std::printf(
       "\nsteps/s are medians of per-thread CPU time (the machine is shared); wall-clock medians:");
   for (const SceneSpec& s : kScenes) {
-    std::printf(" %s %s;", s.name, grouped(rep.median(s.name, true)).c_str());
+    std::printf(" %s %s;", s.name, grouped(rep.median_rate(s.name, true)).c_str());
   }
   std::printf("\n");
 }
