@@ -36,7 +36,16 @@ std::shared_ptr<Entity> LoadedPlugin::create_entity(const ParamSet& params, Plug
     err.message = "plugin '" + name() + "' is not an entity plugin";
     return nullptr;
   }
-  Entity* raw = descriptor_->create_entity(params, err);
+  // A plugin must not throw across the boundary; if one does anyway, its
+  // exception becomes the refusal rather than a crash.
+  Entity* raw = nullptr;
+  try {
+    raw = descriptor_->create_entity(params, err);
+  } catch (const std::exception& e) {
+    err.message = "plugin '" + name() + "' threw while creating the entity: " + e.what();
+  } catch (...) {
+    err.message = "plugin '" + name() + "' threw while creating the entity";
+  }
   if (!raw) {
     if (err.message.empty()) err.message = "plugin '" + name() + "' refused to create the entity";
     return nullptr;
@@ -51,7 +60,14 @@ std::shared_ptr<Terrain> LoadedPlugin::create_terrain(const ParamSet& params, Pl
     err.message = "plugin '" + name() + "' is not a terrain plugin";
     return nullptr;
   }
-  Terrain* raw = descriptor_->create_terrain(params, err);
+  Terrain* raw = nullptr;
+  try {
+    raw = descriptor_->create_terrain(params, err);
+  } catch (const std::exception& e) {
+    err.message = "plugin '" + name() + "' threw while creating the terrain: " + e.what();
+  } catch (...) {
+    err.message = "plugin '" + name() + "' threw while creating the terrain";
+  }
   if (!raw) {
     if (err.message.empty()) err.message = "plugin '" + name() + "' refused to create the terrain";
     return nullptr;

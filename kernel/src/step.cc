@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace sixmat {
 
@@ -23,17 +24,40 @@ MutableColumns own_columns(Eigen::Matrix3Xd& m, Block b) {
 
 }  // namespace
 
-void evaluate_reactions(World& world) {
-  State& st = world.state;
+// Runs f(e) for every entity on the pool. An exception from plugin code must
+// not escape a worker thread (that would end the process): it is kept, and
+// the lowest entity's is rethrown naming plugin, entity and step.
+template <class F>
+void for_each_entity(World& world, const char* what, F&& f) {
   const int entities = static_cast<int>(world.layout.entities.size());
+  std::vector<std::string> failures(entities);
   world.pool().parallel_for(entities, [&](int begin, int end) {
     for (int e = begin; e < end; ++e) {
-      const EntitySlot& slot = world.layout.entities[e];
-      MutableColumns r = own_columns(st.r, slot.block);
-      r.setZero();
-      slot.entity->react(step_context(world, e), r);
+      try {
+        f(e);
+      } catch (const std::exception& ex) {
+        failures[e] = ex.what();
+      } catch (...) {
+        failures[e] = "unknown exception";
+      }
     }
   }, 8);
+  for (int e = 0; e < entities; ++e) {
+    if (failures[e].empty()) continue;
+    const EntitySlot& slot = world.layout.entities[e];
+    throw SimulationError("step " + std::to_string(world.step_count + 1) + ": entity '" + slot.name +
+                          "' (plugin " + slot.plugin + "): " + what + " threw: " + failures[e]);
+  }
+}
+
+void evaluate_reactions(World& world) {
+  State& st = world.state;
+  for_each_entity(world, "React", [&](int e) {
+    const EntitySlot& slot = world.layout.entities[e];
+    MutableColumns r = own_columns(st.r, slot.block);
+    r.setZero();
+    slot.entity->react(step_context(world, e), r);
+  });
   for (int i = 0; i < st.moving; ++i) {
     if (!std::isfinite(st.r(0, i)) || !std::isfinite(st.r(1, i)) || !std::isfinite(st.r(2, i))) {
       fail_non_finite(world, i, "R (from the plugin's React)");
@@ -77,13 +101,10 @@ void evaluate_forces(World& world) {
 void evaluate_memory(World& world) {
   State& st = world.state;
   st.m_next = st.m.leftCols(st.moving);
-  const int entities = static_cast<int>(world.layout.entities.size());
-  world.pool().parallel_for(entities, [&](int begin, int end) {
-    for (int e = begin; e < end; ++e) {
-      const EntitySlot& slot = world.layout.entities[e];
-      slot.entity->remember(step_context(world, e), own_columns(st.m_next, slot.block));
-    }
-  }, 8);
+  for_each_entity(world, "Remember", [&](int e) {
+    const EntitySlot& slot = world.layout.entities[e];
+    slot.entity->remember(step_context(world, e), own_columns(st.m_next, slot.block));
+  });
   for (int i = 0; i < st.moving; ++i) {
     if (!st.m_next.col(i).allFinite()) fail_non_finite(world, i, "memory (from the plugin's Remember)");
   }
