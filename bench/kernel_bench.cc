@@ -39,6 +39,8 @@ using sixmat::bench::fixed;
 using sixmat::bench::grouped;
 using sixmat::bench::met;
 using sixmat::bench::SummaryReporter;
+using sixmat::bench::has_flag;
+using sixmat::bench::run_with_summary;
 using sixmat::testing::DenseReference;
 using Clock = std::chrono::steady_clock;
 
@@ -331,13 +333,6 @@ void print_agreement() {
   }
 }
 
-bool has_flag(int argc, char** argv, const std::string& flag) {
-  for (int k = 1; k < argc; ++k) {
-    if (std::string(argv[k]).rfind(flag, 0) == 0) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -365,30 +360,8 @@ int main(int argc, char** argv) {
       ->Iterations(1)
       ->UseRealTime();
 
-  // Defaults first, so that the caller's flags (parsed later) win.
-  std::vector<char*> args{argv[0]};
-  std::string reps = "--benchmark_repetitions=3";
-  std::string interleave = "--benchmark_enable_random_interleaving=true";
-  args.push_back(reps.data());
-  args.push_back(interleave.data());
-  for (int k = 1; k < argc; ++k) {
-    if (std::string(argv[k]) != "--no_agreement_check") args.push_back(argv[k]);
-  }
-  int n = static_cast<int>(args.size());
-  args.push_back(nullptr);
-  benchmark::Initialize(&n, args.data());
-  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
-  // A reporter handed to RunSpecifiedBenchmarks does not read --benchmark_color
-  // itself: colour only on a terminal and unless switched off.
-  int options = benchmark::ConsoleReporter::OO_Tabular;
-  if (isatty(STDOUT_FILENO) && !has_flag(argc, argv, "--benchmark_color=false")) {
-    options |= benchmark::ConsoleReporter::OO_Color;
-  }
-  SummaryReporter reporter(static_cast<benchmark::ConsoleReporter::OutputOptions>(options));
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::fflush(stdout);
-  print_summary(reporter);
-  if (check_twin) print_agreement();
-  benchmark::Shutdown();
-  return 0;
+  return run_with_summary(argc, argv, "--no_agreement_check", [&](const SummaryReporter& rep) {
+    print_summary(rep);
+    if (check_twin) print_agreement();
+  });
 }

@@ -60,6 +60,8 @@ using sixmat::World;
 using sixmat::bench::grouped;
 using sixmat::bench::met;
 using sixmat::bench::SummaryReporter;
+using sixmat::bench::has_flag;
+using sixmat::bench::run_with_summary;
 using Clock = std::chrono::steady_clock;
 
 constexpr int kWarmupSteps = 200;
@@ -212,13 +214,6 @@ bool flag_value(int argc, char** argv, const std::string& flag, std::string& val
   return false;
 }
 
-bool has_flag(int argc, char** argv, const std::string& flag) {
-  for (int k = 1; k < argc; ++k) {
-    if (std::string(argv[k]).rfind(flag, 0) == 0) return true;
-  }
-  return false;
-}
-
 int callgrind_run(const std::string& steps_text, const std::string& scene) {
   char* end = nullptr;
   const long long steps = std::strtoll(steps_text.c_str(), &end, 10);
@@ -276,27 +271,6 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(s.name, bm_product, &s);
   }
 
-  // Defaults first, so that the caller's flags (parsed later) win.
-  std::vector<char*> args{argv[0]};
-  std::string reps = "--benchmark_repetitions=3";
-  std::string interleave = "--benchmark_enable_random_interleaving=true";
-  args.push_back(reps.data());
-  args.push_back(interleave.data());
-  for (int k = 1; k < argc; ++k) args.push_back(argv[k]);
-  int n = static_cast<int>(args.size());
-  args.push_back(nullptr);
-  benchmark::Initialize(&n, args.data());
-  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
-  // A reporter handed to RunSpecifiedBenchmarks does not read --benchmark_color
-  // itself: colour only on a terminal and unless switched off.
-  int options = benchmark::ConsoleReporter::OO_Tabular;
-  if (isatty(STDOUT_FILENO) && !has_flag(argc, argv, "--benchmark_color=false")) {
-    options |= benchmark::ConsoleReporter::OO_Color;
-  }
-  SummaryReporter reporter(static_cast<benchmark::ConsoleReporter::OutputOptions>(options));
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  std::fflush(stdout);
-  print_summary(reporter);
-  benchmark::Shutdown();
-  return 0;
+  return run_with_summary(argc, argv, nullptr,
+                          [](const SummaryReporter& rep) { print_summary(rep); });
 }

@@ -20,6 +20,8 @@
 #include <utility>
 #include <vector>
 
+#include <unistd.h>
+
 namespace sixmat::bench {
 
 /// Median of `v` (the mean of the middle two for an even count); NaN if empty.
@@ -119,6 +121,46 @@ inline std::string fixed(double x, int decimals) {
 
 /// The "met?" cell: "n/a" if the figure is unknown, else "yes" or "**no**".
 inline const char* met(bool known, bool ok) { return !known ? "n/a" : ok ? "yes" : "**no**"; }
+
+/// True when some argument starts with `flag`.
+inline bool has_flag(int argc, char** argv, const std::string& flag) {
+  for (int k = 1; k < argc; ++k) {
+    if (std::string(argv[k]).rfind(flag, 0) == 0) return true;
+  }
+  return false;
+}
+
+/// Runs the registered benchmarks through a SummaryReporter, 3 interleaved
+/// repetitions by default (the caller's flags, parsed later, win; `own_flag`
+/// is the program's own and is not passed on), then hands the reporter to
+/// `summarise`. Returns the process status.
+template <class Summarise>
+int run_with_summary(int argc, char** argv, const char* own_flag, Summarise&& summarise) {
+  std::vector<char*> args{argv[0]};
+  std::string reps = "--benchmark_repetitions=3";
+  std::string interleave = "--benchmark_enable_random_interleaving=true";
+  args.push_back(reps.data());
+  args.push_back(interleave.data());
+  for (int k = 1; k < argc; ++k) {
+    if (!own_flag || std::string(argv[k]) != own_flag) args.push_back(argv[k]);
+  }
+  int n = static_cast<int>(args.size());
+  args.push_back(nullptr);
+  benchmark::Initialize(&n, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
+  // A reporter handed to RunSpecifiedBenchmarks does not read --benchmark_color
+  // itself: colour only on a terminal and unless switched off.
+  int options = benchmark::ConsoleReporter::OO_Tabular;
+  if (isatty(STDOUT_FILENO) && !has_flag(argc, argv, "--benchmark_color=false")) {
+    options |= benchmark::ConsoleReporter::OO_Color;
+  }
+  SummaryReporter reporter(static_cast<benchmark::ConsoleReporter::OutputOptions>(options));
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::fflush(stdout);
+  summarise(reporter);
+  benchmark::Shutdown();
+  return 0;
+}
 
 }  // namespace sixmat::bench
 
