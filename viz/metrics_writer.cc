@@ -49,7 +49,8 @@ void append_number(std::string& out, double x) {
 
 }  // namespace
 
-MetricsWriter::MetricsWriter(const std::filesystem::path& file, const World& world) : file_(file) {
+MetricsWriter::MetricsWriter(const std::filesystem::path& file, const World& world, bool append)
+    : file_(file) {
   columns_ = {"step",     "time",    "entity",          "cx", "cy", "cz",
               "progress", "lateral", "max_bond_stretch"};
   for (const EntitySlot& slot : world.layout.entities) {
@@ -69,9 +70,10 @@ MetricsWriter::MetricsWriter(const std::filesystem::path& file, const World& wor
     obs_column_.push_back(std::move(map));
   }
   columns_.insert(columns_.end(), observables_.begin(), observables_.end());
-  out_ = std::fopen(file.c_str(), "wb");
+  out_ = std::fopen(file.c_str(), append ? "ab" : "wb");
   if (!out_)
     throw std::runtime_error(file.string() + ": cannot write metrics: " + std::strerror(errno));
+  if (append) return;
   std::string header;
   for (const std::string& c : columns_) header += (header.empty() ? "" : ",") + csv_field(c);
   header += '\n';

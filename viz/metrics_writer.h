@@ -27,8 +27,9 @@ double max_bond_stretch(const World& world, int e);
 class MetricsWriter {
  public:
   /// Opens `file` and writes the header for the world's entities. Throws
-  /// std::runtime_error naming the file when it cannot be written.
-  MetricsWriter(const std::filesystem::path& file, const World& world);
+  /// std::runtime_error naming the file when it cannot be written. With
+  /// `append`, adds rows to an existing file (a resumed run) without a header.
+  MetricsWriter(const std::filesystem::path& file, const World& world, bool append = false);
   ~MetricsWriter();
   MetricsWriter(const MetricsWriter&) = delete;
   MetricsWriter& operator=(const MetricsWriter&) = delete;

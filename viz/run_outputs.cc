@@ -8,7 +8,8 @@ namespace sixmat::viz {
 
 namespace fs = std::filesystem;
 
-RunRecorder::RunRecorder(const World& world, RunVisualsSpec spec) : spec_(std::move(spec)) {
+RunRecorder::RunRecorder(const World& world, RunVisualsSpec spec, const RecorderState* resume)
+    : spec_(std::move(spec)) {
   if (!spec_.animation.empty()) {
     const auto ext = spec_.animation.extension();
     if (ext != ".mp4" && ext != ".gif") {
@@ -19,8 +20,19 @@ RunRecorder::RunRecorder(const World& world, RunVisualsSpec spec) : spec_(std::m
   for (long long every : {spec_.animation_every, spec_.metrics_every, spec_.track_every}) {
     if (every < 1) throw std::invalid_argument("output intervals must be at least 1 step");
   }
-  if (!spec_.metrics.empty()) metrics_ = std::make_unique<MetricsWriter>(spec_.metrics, world);
+  if (!spec_.metrics.empty()) {
+    metrics_ = std::make_unique<MetricsWriter>(spec_.metrics, world, spec_.append_metrics);
+  }
   track_points_.resize(world.layout.entities.size());
+  if (resume) {
+    if (resume->tracks.size() != track_points_.size()) {
+      throw std::invalid_argument("recorded tracks do not match the world's entities");
+    }
+    track_points_ = resume->tracks;
+    frames_ = resume->frames;
+    last_metrics_ = resume->last_metrics;
+    last_track_ = resume->last_track;
+  }
   after_step(world);
 }
 

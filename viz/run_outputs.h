@@ -29,6 +29,7 @@ struct RunVisualsSpec {
   long long track_every = 100;  // steps between track points
   PictureSpec picture;          // camera, size, options for the image and the animation
   AnimationOptions animation_options;
+  bool append_metrics = false;  // a resumed run: add rows to the existing metrics file
 };
 
 /// What finish() wrote.
@@ -37,11 +38,28 @@ struct RunReport {
   std::string animation_note;                // ffmpeg's absence and the command to run, if any
 };
 
+/// One recorded animation frame.
+struct RecordedFrame {
+  std::int64_t step = 0;
+  Eigen::Matrix3Xd moving;  // moving particles (3 x moving)
+  std::vector<OverlayLine> overlays;
+  std::vector<std::size_t> track_length;  // track points per entity at this frame
+};
+
+/// What a recorder holds in memory, for checkpoints (docs/checkpoints.md).
+struct RecorderState {
+  std::vector<std::vector<Eigen::Vector3d>> tracks;  // by entity
+  std::vector<RecordedFrame> frames;
+  std::int64_t last_metrics = -1, last_track = -1;
+};
+
 class RunRecorder {
  public:
   /// Opens the metrics file and records the initial state (step 0 row, first
   /// track point and frame). Throws std::runtime_error naming a file it cannot write.
-  RunRecorder(const World& world, RunVisualsSpec spec);
+  /// With `resume`, carries on from that state instead: the metrics file is
+  /// appended to (the caller has cut it back to the checkpoint's length).
+  RunRecorder(const World& world, RunVisualsSpec spec, const RecorderState* resume = nullptr);
   ~RunRecorder();
 
   /// Call after every step; records what is due at world.step_count.
@@ -51,14 +69,11 @@ class RunRecorder {
   RunReport finish(const World& world);
   /// The entities' tracks recorded so far.
   std::vector<Track> tracks(const World& world) const;
+  /// Everything recorded so far (before finish()).
+  RecorderState state() const { return {track_points_, frames_, last_metrics_, last_track_}; }
 
  private:
-  struct Frame {
-    std::int64_t step;
-    Eigen::Matrix3Xd moving;  // moving particles (3 x moving)
-    std::vector<OverlayLine> overlays;
-    std::vector<std::size_t> track_length;  // track points per entity at this frame
-  };
+  using Frame = RecordedFrame;
   void record_frame(const World& world);
 
   RunVisualsSpec spec_;

@@ -46,6 +46,7 @@ std::filesystem::path output_path(const std::filesystem::path& out_dir, const st
 void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
 int run_command(const std::vector<std::string>& args);
+int resume_command(const std::vector<std::string>& args);
 int check_command(const std::vector<std::string>& args);
 int plugins_command(const std::vector<std::string>& args);
 int render_command(const std::vector<std::string>& args);

@@ -12,6 +12,7 @@ const char* kUsage =
     "\n"
     "commands:\n"
     "  run WORLD.toml      simulate a world and print a summary\n"
+    "  resume CHECKPOINT   go on with a run from its checkpoint, bit for bit\n"
     "  check WORLD.toml    validate a world file (plugins included) without running it\n"
     "  plugins             list the plugins found, their versions and declared keys\n"
     "  render INPUT        pictures, animations and plots of a trajectory, world or metrics file\n"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   args.erase(args.begin());
   try {
     if (command == "run") return run_command(args);
+    if (command == "resume") return resume_command(args);
     if (command == "check") return check_command(args);
     if (command == "plugins") return plugins_command(args);
     if (command == "render") return render_command(args);

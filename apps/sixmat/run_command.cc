@@ -1,5 +1,6 @@
 // `sixmat run WORLD.toml`: load, step with progress on a terminal, write the
-// outputs, print the summary.
+// outputs and checkpoints, print the summary. run_world is the loop that
+// `sixmat resume` (resume_command.cc) shares.
 #include <unistd.h>
 
 #include <chrono>
@@ -9,6 +10,7 @@
 #include "interrupt.h"
 #include "run_outputs.h"
 #include "run_summary.h"
+#include "run_world.h"
 #include "step.h"
 #include "trajectory_writer.h"
 #include "world_session.h"
@@ -31,6 +33,9 @@ const char* kRunHelp =
     "  --plugin-path DIR   look for plugins in DIR first (repeatable)\n"
     "  --dump-state FILE   write the final state of every moving particle as CSV\n"
     "                      (index,entity,local,x,y,z,vx,vy,vz,mx,my,mz; %.17g)\n"
+    "  --checkpoint FILE   write a checkpoint to FILE (atomically) when the run stops,\n"
+    "                      is interrupted or ends; `sixmat resume FILE` goes on from it\n"
+    "  --checkpoint-every K  also every K steps\n"
     "  --allow-any-path    let output paths be absolute or contain '..'\n"
     "  --quiet             no progress and no summary\n";
 
@@ -61,33 +66,77 @@ class Progress {
 
 }  // namespace
 
-int run_command(const std::vector<std::string>& argv) {
-  Args args(argv, {"steps", "threads", "out", "plugin-path", "dump-state"}, {"quiet", "help", "allow-any-path"});
-  if (args.flag("help")) {
-    std::fputs(kRunHelp, stdout);
-    return kOk;
-  }
-  if (args.positionals().size() != 1) throw UsageError{"expected one world file"};
-  const std::string file = args.positionals()[0];
-  const bool quiet = args.flag("quiet"), allow_any = args.flag("allow-any-path");
-  const auto steps_opt = args.integer("steps", 0, kMaxSteps);
-  const auto threads_opt = args.integer("threads", 0, 1024);
-  const std::filesystem::path out_dir = args.value("out").value_or(".");
+namespace {
 
-  LoadedWorld lw;
+// Checkpoints of one run: the plugin identities and the hash of the rebuilt
+// state are computed once, the rest at every write.
+class Checkpointer {
+ public:
+  Checkpointer(const RunPlan& plan, const LoadedWorld& lw)
+      : plan_(plan),
+        def_(lw.definition),
+        plugins_(plugin_identities(lw.definition)),
+        rebuilt_hash_(rebuilt_state_hash(*lw.world)) {}
+
+  void write(const World& world, const TrajectoryWriter* trajectory,
+             const std::filesystem::path& trajectory_path, const viz::RunRecorder* recorder,
+             const std::filesystem::path& metrics_path) {
+    Checkpoint ck = capture_checkpoint(world, def_, plugins_, rebuilt_hash_);
+    ck.target_step = plan_.target_step;
+    OutputState out;
+    out.out_dir = std::filesystem::absolute(plan_.out_dir).lexically_normal().string();
+    out.checkpoint_file = std::filesystem::absolute(plan_.checkpoint_file).string();
+    out.checkpoint_every = plan_.checkpoint_every;
+    if (trajectory) out.trajectory = mark_file(trajectory_path, trajectory->frames());
+    if (recorder) {
+      out.recorder = recorder->state();
+      if (!metrics_path.empty()) out.metrics = mark_file(metrics_path, 0);
+    }
+    ck.outputs = encode_outputs(out);
+    SignalsHeld held;  // a second signal waits for the rename: no stray temporary file
+    write_checkpoint(plan_.checkpoint_file, ck);
+  }
+
+ private:
+  const RunPlan& plan_;
+  const WorldDefinition& def_;
+  std::vector<PluginIdentity> plugins_;
+  std::uint64_t rebuilt_hash_;
+};
+
+bool same_folder(const std::filesystem::path& a, const std::string& b) {
+  return std::filesystem::absolute(a).lexically_normal() == std::filesystem::path(b).lexically_normal();
+}
+
+}  // namespace
+
+int run_world(LoadedWorld& lw, const RunPlan& plan, const ResumePoint* resume) {
+  World& world = *lw.world;
+  const std::string& file = plan.file;
+  const bool quiet = plan.quiet, allow_any = plan.allow_any_path;
+  const std::filesystem::path& out_dir = plan.out_dir;
   std::unique_ptr<TrajectoryWriter> trajectory;
   std::unique_ptr<viz::RunRecorder> recorder;
-  std::filesystem::path dump_file;
+  std::unique_ptr<Checkpointer> checkpointer;
+  std::filesystem::path trajectory_path, metrics_path;
+  // A resumed run carries on with the files it had (cut back to the
+  // checkpoint); in another --out folder it starts fresh ones.
+  const bool continue_files = resume && same_folder(out_dir, resume->outputs.out_dir);
+  bool initial_frame = !continue_files;
   try {
-    lw = load_world(args, file);
     const OutputDef& out = lw.definition.output;
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
     if (ec) throw InputError({out_dir.string() + ": cannot create the output folder: " + ec.message()});
-    if (auto d = args.value("dump-state")) dump_file = *d;  // the user's own path, as given
     if (!out.trajectory.empty()) {
-      trajectory = std::make_unique<TrajectoryWriter>(output_path(out_dir, out.trajectory, allow_any),
-                                                      out.terrain_every_frame);
+      trajectory_path = output_path(out_dir, out.trajectory, allow_any);
+      int frames = 0;
+      if (continue_files && resume->outputs.trajectory) {
+        rewind_file(*resume->outputs.trajectory, "trajectory");
+        frames = static_cast<int>(resume->outputs.trajectory->count);
+      }
+      initial_frame = frames == 0;
+      trajectory = std::make_unique<TrajectoryWriter>(trajectory_path, out.terrain_every_frame, frames);
     }
     if (!out.image.empty() || !out.animation.empty() || !out.metrics.empty()) {
       viz::RunVisualsSpec vs;
@@ -96,16 +145,26 @@ int run_command(const std::vector<std::string>& argv) {
       };
       vs.image = path(out.image);
       vs.animation = path(out.animation);
-      vs.metrics = path(out.metrics);
+      vs.metrics = metrics_path = path(out.metrics);
       vs.plots = path(out.plots);
       vs.animation_every = vs.metrics_every = vs.track_every = out.every;
       vs.picture.camera.view = out.view;
       vs.picture.width = static_cast<int>(out.image_size[0]);
       vs.picture.height = static_cast<int>(out.image_size[1]);
-      recorder = std::make_unique<viz::RunRecorder>(*lw.world, vs);
+      const viz::RecorderState* state =
+          resume && resume->outputs.recorder ? &*resume->outputs.recorder : nullptr;
+      if (continue_files && state && resume->outputs.metrics && !metrics_path.empty()) {
+        rewind_file(*resume->outputs.metrics, "metrics file");
+        vs.append_metrics = true;
+      }
+      recorder = std::make_unique<viz::RunRecorder>(world, vs, state);
     }
+    if (!plan.checkpoint_file.empty()) checkpointer = std::make_unique<Checkpointer>(plan, lw);
   } catch (const InputError& e) {
     print_input_error(e);
+    return kBadInput;
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "sixmat: error: %s\n", e.what());
     return kBadInput;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "sixmat: error: %s: %s\n", file.c_str(), e.what());
@@ -114,40 +173,58 @@ int run_command(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "sixmat: error: %s\n", e.what());
     return kRuntimeFailure;
   }
-  World& world = *lw.world;
-  const int threads = static_cast<int>(threads_opt.value_or(lw.definition.simulation.threads));
-  world.set_threads(threads);
-  const std::int64_t steps = steps_opt.value_or(lw.definition.simulation.steps);
+  const std::int64_t first_step = world.step_count;
+  const std::int64_t steps = plan.target_step - first_step;
   const std::int64_t every = lw.definition.output.every;
-  const auto start_centroids = entity_centroids(world);
+  const auto start_centroids = resume ? resume->start_centroids : entity_centroids(world);
   Progress progress(!quiet && ::isatty(STDERR_FILENO), steps);
   const auto t0 = Clock::now();
   int status = kOk;
+  auto save_checkpoint = [&] {
+    checkpointer->write(world, trajectory.get(), trajectory_path, recorder.get(), metrics_path);
+  };
   install_interrupt_handlers();
   try {
-    if (trajectory) {
+    if (trajectory && initial_frame) {
       SignalsHeld held;
       trajectory->write_frame(world);
     }
+    if (checkpointer && steps == 0) save_checkpoint();
     for (std::int64_t s = 0; s < steps; ++s) {
       step(world);
       const bool stop = interrupt_requested();
-      if (trajectory && (world.step_count % every == 0 || s + 1 == steps || stop)) {
+      const bool last = s + 1 == steps;
+      const bool on_schedule = world.step_count % every == 0;
+      if (trajectory && on_schedule) {
+        PhaseTimer t(world.profile, Phase::Output);
+        SignalsHeld held;
+        trajectory->write_frame(world);
+      }
+      if (recorder) {
+        PhaseTimer t(world.profile, Phase::Output, world.step_count % kProfileEvery == 0,
+                     static_cast<double>(kProfileEvery));
+        recorder->after_step(world);
+      }
+      // The checkpoint records the outputs as the schedule has them, before
+      // the closing frame a stop or the end adds: a resumed run cuts that
+      // frame off again and goes on as if it had never stopped.
+      if (checkpointer && (stop || last ||
+                           (plan.checkpoint_every > 0 && world.step_count % plan.checkpoint_every == 0))) {
+        PhaseTimer t(world.profile, Phase::Output);
+        save_checkpoint();
+      }
+      if (trajectory && !on_schedule && (last || stop)) {
         PhaseTimer t(world.profile, Phase::Output);
         SignalsHeld held;
         trajectory->write_frame(world);
       }
       if (stop) {
         progress.finish();
-        std::fprintf(stderr, "sixmat: interrupted after step %lld; outputs flushed\n",
-                     static_cast<long long>(world.step_count));
+        std::fprintf(stderr, "sixmat: interrupted after step %lld; outputs flushed%s\n",
+                     static_cast<long long>(world.step_count),
+                     checkpointer ? ("; checkpoint " + plan.checkpoint_file.string()).c_str() : "");
         status = kInterrupted;
         break;
-      }
-      if (recorder) {
-        PhaseTimer t(world.profile, Phase::Output, world.step_count % kProfileEvery == 0,
-                     static_cast<double>(kProfileEvery));
-        recorder->after_step(world);
       }
       progress.update(s + 1);
     }
@@ -175,9 +252,9 @@ int run_command(const std::vector<std::string>& argv) {
       if (status == kOk) status = kRuntimeFailure;
     }
   }
-  if (status == kOk && !dump_file.empty()) {
+  if (status == kOk && !plan.dump_file.empty()) {
     try {
-      write_file_atomically(dump_file, state_csv(world));
+      write_file_atomically(plan.dump_file, state_csv(world));
     } catch (const std::runtime_error& e) {
       std::fprintf(stderr, "sixmat: error: %s\n", e.what());
       status = kRuntimeFailure;
@@ -188,6 +265,45 @@ int run_command(const std::vector<std::string>& argv) {
                stdout);
   }
   return status;
+}
+
+int run_command(const std::vector<std::string>& argv) {
+  Args args(argv, {"steps", "threads", "out", "plugin-path", "dump-state", "checkpoint", "checkpoint-every"},
+            {"quiet", "help", "allow-any-path"});
+  if (args.flag("help")) {
+    std::fputs(kRunHelp, stdout);
+    return kOk;
+  }
+  if (args.positionals().size() != 1) throw UsageError{"expected one world file"};
+  RunPlan plan;
+  plan.file = args.positionals()[0];
+  plan.quiet = args.flag("quiet");
+  plan.allow_any_path = args.flag("allow-any-path");
+  const auto steps_opt = args.integer("steps", 0, kMaxSteps);
+  const auto threads_opt = args.integer("threads", 0, 1024);
+  plan.out_dir = args.value("out").value_or(".");
+  if (auto d = args.value("dump-state")) plan.dump_file = *d;  // the user's own path, as given
+  if (auto c = args.value("checkpoint")) plan.checkpoint_file = *c;  // likewise
+  plan.checkpoint_every = args.integer("checkpoint-every", 1, kMaxSteps).value_or(0);
+  if (plan.checkpoint_every > 0 && plan.checkpoint_file.empty()) {
+    throw UsageError{"--checkpoint-every needs --checkpoint FILE"};
+  }
+  LoadedWorld lw;
+  try {
+    lw = load_world(args, plan.file);
+  } catch (const InputError& e) {
+    print_input_error(e);
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "sixmat: error: %s: %s\n", plan.file.c_str(), e.what());
+    return kBadInput;
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "sixmat: error: %s\n", e.what());
+    return kRuntimeFailure;
+  }
+  lw.world->set_threads(static_cast<int>(threads_opt.value_or(lw.definition.simulation.threads)));
+  plan.target_step = steps_opt.value_or(lw.definition.simulation.steps);
+  return run_world(lw, plan, nullptr);
 }
 
 }  // namespace sixmat::cli

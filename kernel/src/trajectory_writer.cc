@@ -12,9 +12,10 @@ std::string species_of(const World& world, int g) {
   return e.plugin + "_" + e.entity->part_name(g - e.block.first);
 }
 
-TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& file, bool terrain_every_frame)
-    : file_(file), terrain_every_frame_(terrain_every_frame) {
-  out_ = std::fopen(file.c_str(), "wb");
+TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& file, bool terrain_every_frame,
+                                   int frames_written)
+    : file_(file), terrain_every_frame_(terrain_every_frame), frames_(frames_written) {
+  out_ = std::fopen(file.c_str(), frames_written > 0 ? "ab" : "wb");
   if (!out_) throw std::runtime_error(file.string() + ": cannot write trajectory: " + std::strerror(errno));
 }
 

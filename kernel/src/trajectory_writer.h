@@ -14,7 +14,10 @@ class TrajectoryWriter {
  public:
   /// Opens `file` for writing; terrain goes into the first frame only unless
   /// terrain_every_frame. Throws std::runtime_error naming the file on failure.
-  TrajectoryWriter(const std::filesystem::path& file, bool terrain_every_frame);
+  /// With frames_written > 0 the file already holds that many frames (a
+  /// resumed run) and new frames are appended.
+  TrajectoryWriter(const std::filesystem::path& file, bool terrain_every_frame,
+                   int frames_written = 0);
   ~TrajectoryWriter();
   TrajectoryWriter(const TrajectoryWriter&) = delete;
   TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;

@@ -92,7 +92,12 @@ std::unique_ptr<World> WorldBuilder::build(const WorldSettings& settings) const 
     init.m0.setZero(3, n);
     init.d.setZero(n);
     init.memory_is_position.assign(n, 0);
-    slot.entity->initial_state(init);
+    try {
+      slot.entity->initial_state(init);
+    } catch (const std::exception& ex) {
+      throw std::invalid_argument("entity '" + slot.name + "' (plugin " + slot.plugin +
+                                  "): initial_state threw: " + ex.what());
+    }
     if (init.p0.cols() != n || init.m0.cols() != n || init.d.size() != n ||
         init.memory_is_position.size() != static_cast<std::size_t>(n)) {
       throw std::invalid_argument("entity '" + slot.name + "' (plugin " + slot.plugin +
@@ -103,9 +108,12 @@ std::unique_ptr<World> WorldBuilder::build(const WorldSettings& settings) const 
     for (int i = 0; i < n; ++i) {
       const int g = slot.block.global(i);
       layout.owner[g] = static_cast<int>(e);
-      if (!std::isfinite(init.d[i])) {
-        throw std::invalid_argument("entity '" + slot.name + "' particle " + std::to_string(i) +
-                                    ": damping is not finite");
+      // d outside [0, 1] reverses or amplifies velocity each step: no model
+      // of model.md means that, so it is a plugin's mistake.
+      if (!(init.d[i] >= 0.0 && init.d[i] <= 1.0)) {
+        throw std::invalid_argument("entity '" + slot.name + "' (plugin " + slot.plugin + ") particle " +
+                                    std::to_string(i) + ": damping " + std::to_string(init.d[i]) +
+                                    " is not in [0, 1]");
       }
       const Eigen::Vector3d placed = slot.placement.apply(init.p0.col(i));
       st.p0.col(g) = placed;
@@ -126,8 +134,15 @@ std::unique_ptr<World> WorldBuilder::build(const WorldSettings& settings) const 
     }
     st.p0.middleCols(slot.block.first, slot.block.count) = cols;
   }
-  world->bonds.build(st, layout);
-  world->collisions.build(st, layout, settings.collide_entities);
+  try {
+    world->bonds.build(st, layout);
+    world->collisions.build(st, layout, settings.collide_entities);
+  } catch (const std::invalid_argument&) {
+    throw;  // the kernel's own refusals already say what is wrong
+  } catch (const std::exception& ex) {
+    // bonded, collision_filter and collides_own are plugin code too.
+    throw std::invalid_argument(std::string("a plugin threw while b and c were built: ") + ex.what());
+  }
   world->grid.build(st.p.data(), layout.moving, layout.total - layout.moving);
   world->contacts.init(st, settings.skin);
   return world;

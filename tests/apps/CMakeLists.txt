@@ -181,3 +181,137 @@ add_test(NAME app.interrupt.whole_frames
           ${SIXMAT_APP_OUT}/interrupt)
 set_tests_properties(app.interrupt.whole_frames PROPERTIES TIMEOUT 60
   ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+
+# --- plugin faults: stopped at the boundary, located (issue 9, point 5) ----------
+# tests/data/fault_<fault>.toml run with the test-only faulty plugin
+# (tests/composite/faulty_plugin/faulty.cc): exit status and the message's words.
+set(SIXMAT_FAULTY_DIR $<TARGET_FILE_DIR:sixmat_test_faulty>)
+set(SIXMAT_FAULTS
+  "nan_react|1|step 3: entity 'bad' (plugin faulty) particle 2 (global 2): R (from the plugin's React) is not finite"
+  "nan_remember|1|step 3: entity 'bad' (plugin faulty) particle 2 (global 2): memory (from the plugin's Remember) is not finite"
+  "overflow_react|1|step 2: entity 'bad' (plugin faulty) particle 2 (global 2): velocity is not finite"
+  "throw_react|1|step 3: entity 'bad' (plugin faulty): React threw: React gave up"
+  "throw_remember|1|step 3: entity 'bad' (plugin faulty): Remember threw: Remember lost count"
+  "throw_create|2|create refused to work"
+  "throw_initial|2|entity 'bad' (plugin faulty): initial_state threw: no initial state today"
+  "nan_initial|2|entity 'bad' (plugin faulty) particle 2: initial position is not finite"
+  "bad_damping|2|entity 'bad' (plugin faulty) particle 2: damping 1.500000 is not in [0, 1]")
+foreach(entry IN LISTS SIXMAT_FAULTS)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 fault)
+  list(GET parts 1 code)
+  list(GET parts 2 words)
+  sixmat_app_test(fault.${fault} CODE ${code} CONTAINS "${words}"
+    RUN run ${SIXMAT_DATA}/fault_${fault}.toml --quiet --out ${SIXMAT_APP_OUT}/fault
+        --plugin-path ${SIXMAT_FAULTY_DIR})
+endforeach()
+file(GLOB SIXMAT_FAULT_DATA RELATIVE ${SIXMAT_DATA} CONFIGURE_DEPENDS ${SIXMAT_DATA}/fault_*.toml)
+foreach(file IN LISTS SIXMAT_FAULT_DATA)
+  string(REGEX REPLACE "^fault_(.*)\\.toml$" "\\1" fault "${file}")
+  if(NOT TEST app.fault.${fault})
+    message(SEND_ERROR "tests/data/${file} has no entry in SIXMAT_FAULTS")
+  endif()
+endforeach()
+
+# --- checkpoints: resumed = uninterrupted, bit for bit (issue 9, point 3) -----------
+# worlds/inchworm_flat.toml (trajectory) and the Roller and menagerie scenes
+# of worlds/ with every kind of output, made small (tests/data/good_resume_*).
+# Inchworm and menagerie split on a frame boundary, Roller off it (the
+# closing frame of the first part is cut off again on resume).
+foreach(entry "inchworm_flat|worlds/inchworm_flat.toml|2000|1000"
+              "roller|tests/data/good_resume_roller.toml|2000|1010"
+              "menagerie|tests/data/good_resume_menagerie.toml|2000|1000")
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 world)
+  list(GET parts 1 file)
+  list(GET parts 2 total)
+  list(GET parts 3 split)
+  add_test(NAME app.checkpoint.resume_identical.${world}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_resume_test.sh ${SIXMAT_BIN}
+            ${PROJECT_SOURCE_DIR}/${file} ${SIXMAT_APP_OUT}/resume_${world} ${total} ${split})
+  set_tests_properties(app.checkpoint.resume_identical.${world} PROPERTIES TIMEOUT 120
+    ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+endforeach()
+
+# Refusals of files that are no usable checkpoint (tests/data/checkpoint_*.ckpt,
+# made byte by byte: docs/checkpoints.md gives the layout).
+set(SIXMAT_BAD_CHECKPOINTS
+  "bad_magic|not a sixmat checkpoint (it does not start with SIXMATCK)"
+  "bad_version|checkpoint format version 99, but this sixmat reads version 1"
+  "other_byte_order|written on a machine of the other byte order"
+  "short_header|truncated: 12 bytes, shorter than the 32-byte header"
+  "truncated|truncated: 96 bytes of the 1032 its header announces"
+  "corrupted|corrupted: the checksum of its contents does not match its header"
+  "damaged_section|damaged: expected the meta section, found tag 7")
+foreach(entry IN LISTS SIXMAT_BAD_CHECKPOINTS)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 stem)
+  list(GET parts 1 words)
+  sixmat_app_test(checkpoint.refuses_${stem} CODE 2
+    CONTAINS "sixmat: error: ${SIXMAT_DATA}/checkpoint_${stem}.ckpt: ${words}"
+    RUN resume ${SIXMAT_DATA}/checkpoint_${stem}.ckpt --quiet)
+endforeach()
+file(GLOB SIXMAT_CKPT_DATA RELATIVE ${SIXMAT_DATA} CONFIGURE_DEPENDS ${SIXMAT_DATA}/checkpoint_*.ckpt)
+foreach(file IN LISTS SIXMAT_CKPT_DATA)
+  string(REGEX REPLACE "^checkpoint_(.*)\\.ckpt$" "\\1" stem "${file}")
+  if(NOT TEST app.checkpoint.refuses_${stem})
+    message(SEND_ERROR "tests/data/${file} has no entry in SIXMAT_BAD_CHECKPOINTS")
+  endif()
+endforeach()
+# Refusals that need a real checkpoint: another world, another plugin
+# version or build, a real file cut short or with one byte flipped, a
+# trajectory replaced since the checkpoint.
+add_test(NAME app.checkpoint.refusals
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_refusals_test.sh ${SIXMAT_BIN} ${SIXMAT_DATA}
+          ${SIXMAT_APP_OUT}/checkpoint_refusals ${SIXMAT_FAULTY_DIR} $<TARGET_FILE_DIR:sixmat_test_faulty_v2>)
+set_tests_properties(app.checkpoint.refusals PROPERTIES TIMEOUT 60
+  ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+sixmat_app_test(help.resume CONTAINS "usage: sixmat resume" RUN resume --help)
+sixmat_app_test(usage.checkpoint_every_alone CODE 2 CONTAINS "--checkpoint-every needs --checkpoint FILE"
+  RUN run ${SIXMAT_GOOD_WORLD} --checkpoint-every 5)
+sixmat_app_test(checkpoint.missing_file CODE 2
+  CONTAINS "sixmat: error: ${SIXMAT_APP_OUT}/no_such.ckpt: cannot open the checkpoint"
+  RUN resume ${SIXMAT_APP_OUT}/no_such.ckpt)
+# --- SIGINT with checkpointing on: valid outputs, a checkpoint that resumes ----------
+add_test(NAME app.interrupt.checkpoint_resumes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_checkpoint_test.sh ${SIXMAT_BIN}
+          ${SIXMAT_DATA}/good_interrupt_checkpoint.toml ${SIXMAT_APP_OUT}/interrupt_checkpoint)
+set_tests_properties(app.interrupt.checkpoint_resumes PROPERTIES TIMEOUT 120
+  ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+
+# --- valgrind memcheck on a short run and a resume (not under the sanitizers) -------
+find_program(SIXMAT_VALGRIND valgrind)
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  # ASan's shadow memory and valgrind cannot share a process.
+elseif(SIXMAT_VALGRIND)
+  add_test(NAME app.valgrind.memcheck
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/valgrind_test.sh ${SIXMAT_BIN}
+            ${PROJECT_SOURCE_DIR}/worlds/inchworm_flat.toml ${SIXMAT_APP_OUT}/valgrind
+            ${PROJECT_SOURCE_DIR}/tests/valgrind.supp)
+  set_tests_properties(app.valgrind.memcheck PROPERTIES LABELS valgrind TIMEOUT 300
+    ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+else()
+  message(WARNING "valgrind not found (scripts/setup.sh installs it): app.valgrind.memcheck not added")
+endif()
+
+# --- output paths stay under --out unless --allow-any-path (issue 9, point 6) --------
+foreach(entry
+    "absolute_trajectory|output path '/tmp/sixmat_path_test/escaped.xyz' is absolute; outputs go under --out"
+    "dotdot_metrics|output path '../escaped.csv' leaves the output folder with '..'"
+    "dotdot_image|output path '../escaped.png' leaves the output folder with '..'")
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 stem)
+  list(GET parts 1 words)
+  sixmat_app_test(path.refuses_${stem} CODE 2
+    CONTAINS "sixmat: error: ${SIXMAT_DATA}/path_${stem}.toml: ${words}"
+    RUN run ${SIXMAT_DATA}/path_${stem}.toml --quiet --out ${SIXMAT_APP_OUT}/paths/inner)
+endforeach()
+file(GLOB SIXMAT_PATH_DATA RELATIVE ${SIXMAT_DATA} CONFIGURE_DEPENDS ${SIXMAT_DATA}/path_*.toml)
+foreach(file IN LISTS SIXMAT_PATH_DATA)
+  string(REGEX REPLACE "^path_(.*)\\.toml$" "\\1" stem "${file}")
+  if(NOT TEST app.path.refuses_${stem})
+    message(SEND_ERROR "tests/data/${file} has no path.refuses_ entry")
+  endif()
+endforeach()
+sixmat_app_test(path.allowed_with_flag LACKS "error"
+  RUN run ${SIXMAT_DATA}/path_dotdot_metrics.toml --quiet --allow-any-path --out ${SIXMAT_APP_OUT}/paths/inner)

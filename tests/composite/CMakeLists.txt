@@ -33,6 +33,14 @@ set(SIXMAT_PROBE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
 sixmat_add_test_plugin(sixmat_test_probe probe ${SIXMAT_PROBE_PLUGIN_DIR}
   SOURCES probe_plugin/probe.cc)
 
+# --- the faulty entity: misbehaves in one chosen way (faulty_plugin/faulty.cc);
+# a second build with another version number, for checkpoint refusals.
+sixmat_add_test_plugin(sixmat_test_faulty faulty ${SIXMAT_PROBE_PLUGIN_DIR}
+  SOURCES faulty_plugin/faulty.cc DEFINES SIXMAT_FAULTY_VERSION="1.0.0")
+set(SIXMAT_FAULTY_V2_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/test_plugins_v2)
+sixmat_add_test_plugin(sixmat_test_faulty_v2 faulty ${SIXMAT_FAULTY_V2_PLUGIN_DIR}
+  SOURCES faulty_plugin/faulty.cc DEFINES SIXMAT_FAULTY_VERSION="2.0.0")
+
 # --- broken plugins, one defect each ------------------------------------------
 set(SIXMAT_BAD_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/bad_plugins)
 set(SIXMAT_BAD_PLUGIN_TARGETS)

@@ -1,0 +1,118 @@
+// `sixmat resume CHECKPOINT`: rebuild the world from the text the checkpoint
+// holds, check that plugins and rebuilt state are the ones that wrote it, put
+// back p, v, m and the step, and go on with run_world (docs/checkpoints.md).
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "run_summary.h"
+#include "run_world.h"
+
+namespace sixmat::cli {
+
+namespace {
+
+const char* kResumeHelp =
+    "usage: sixmat resume CHECKPOINT [options]\n"
+    "\n"
+    "Goes on with a run from a checkpoint written by `sixmat run --checkpoint`.\n"
+    "The result is bit for bit the one the run would have reached without\n"
+    "stopping. Its trajectory and metrics files are cut back to where they were\n"
+    "at the checkpoint and continued; pictures and animations include the whole\n"
+    "run. A checkpoint from other plugins, or a truncated or damaged one, is\n"
+    "refused (exit 2).\n"
+    "\n"
+    "  --steps N           run N more steps (default: up to the step the run was going to)\n"
+    "  --threads K         threads (0 = all cores; default: [simulation] threads)\n"
+    "  --out DIR           output folder (default: the run's own; another folder\n"
+    "                      gets fresh files starting at the checkpoint)\n"
+    "  --world FILE        refuse unless FILE is the world the checkpoint was written for\n"
+    "  --checkpoint FILE   where to write further checkpoints (default: CHECKPOINT)\n"
+    "  --checkpoint-every K  every K steps (default: the run's interval)\n"
+    "  --plugin-path DIR   look for plugins in DIR first (repeatable)\n"
+    "  --dump-state FILE   write the final state of every moving particle as CSV\n"
+    "  --allow-any-path    let output paths be absolute or contain '..'\n"
+    "  --quiet             no progress and no summary\n";
+
+// First line where two texts differ (1-based).
+int first_different_line(const std::string& a, const std::string& b) {
+  int line = 1;
+  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) {
+    if (a[k] != b[k]) return line;
+    if (a[k] == '\n') ++line;
+  }
+  return line;
+}
+
+std::string read_text(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CheckpointError(file + ": cannot open the world file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+int resume_command(const std::vector<std::string>& argv) {
+  Args args(argv,
+            {"steps", "threads", "out", "plugin-path", "dump-state", "checkpoint", "checkpoint-every",
+             "world"},
+            {"quiet", "help", "allow-any-path"});
+  if (args.flag("help")) {
+    std::fputs(kResumeHelp, stdout);
+    return kOk;
+  }
+  if (args.positionals().size() != 1) throw UsageError{"expected one checkpoint file"};
+  const std::string name = args.positionals()[0];
+  const auto steps_opt = args.integer("steps", 0, kMaxSteps);
+  const auto threads_opt = args.integer("threads", 0, 1024);
+  const auto every_opt = args.integer("checkpoint-every", 1, kMaxSteps);
+
+  LoadedWorld lw;
+  ResumePoint resume;
+  RunPlan plan;
+  try {
+    const Checkpoint ck = read_checkpoint(name);
+    resume.outputs = decode_outputs(ck.outputs, name);
+    if (auto world_file = args.value("world")) {
+      const std::string text = read_text(*world_file);
+      if (text != ck.world_text) {
+        throw CheckpointError(name + ": was written for another world: " + *world_file +
+                              " differs from the world it holds (" + ck.world_file +
+                              ") from line " +
+                              std::to_string(first_different_line(text, ck.world_text)) + " on");
+      }
+    }
+    lw.registry = make_registry(args);
+    lw.definition = read_world_text(ck.world_text, ck.world_file, *lw.registry);
+    check_plugins(ck, plugin_identities(lw.definition), name);
+    lw.world = build_world(lw.definition);
+    resume.start_centroids = entity_centroids(*lw.world);  // step 0: the placed p0
+    restore_checkpoint(*lw.world, ck, name);
+    plan.file = ck.world_file;
+    plan.target_step = steps_opt ? ck.step + *steps_opt : std::max(ck.target_step, ck.step);
+    if (plan.target_step > kMaxSteps) throw UsageError{"--steps goes past the largest step count"};
+  } catch (const CheckpointError& e) {
+    std::fprintf(stderr, "sixmat: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "sixmat: error: %s: the world it holds is refused:\n", name.c_str());
+    print_input_error(e);
+    return kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "sixmat: error: %s: %s\n", name.c_str(), e.what());
+    return kBadInput;
+  }
+  plan.quiet = args.flag("quiet");
+  plan.allow_any_path = args.flag("allow-any-path");
+  plan.out_dir = args.value("out").value_or(resume.outputs.out_dir);
+  if (auto d = args.value("dump-state")) plan.dump_file = *d;
+  // Further checkpoints replace the one resumed (not the path stored in it).
+  plan.checkpoint_file = args.value("checkpoint").value_or(name);
+  plan.checkpoint_every = every_opt.value_or(resume.outputs.checkpoint_every);
+  lw.world->set_threads(static_cast<int>(threads_opt.value_or(lw.definition.simulation.threads)));
+  return run_world(lw, plan, &resume);
+}
+
+}  // namespace sixmat::cli
