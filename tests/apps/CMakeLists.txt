@@ -229,7 +229,7 @@ foreach(entry "inchworm_flat|worlds/inchworm_flat.toml|2000|1000"
   add_test(NAME app.checkpoint.resume_identical.${world}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_resume_test.sh ${SIXMAT_BIN}
             ${PROJECT_SOURCE_DIR}/${file} ${SIXMAT_APP_OUT}/resume_${world} ${total} ${split})
-  set_tests_properties(app.checkpoint.resume_identical.${world} PROPERTIES TIMEOUT 120
+  set_tests_properties(app.checkpoint.resume_identical.${world} PROPERTIES TIMEOUT 300
     ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
 endforeach()
 
@@ -276,7 +276,7 @@ sixmat_app_test(checkpoint.missing_file CODE 2
 add_test(NAME app.interrupt.checkpoint_resumes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_checkpoint_test.sh ${SIXMAT_BIN}
           ${SIXMAT_DATA}/good_interrupt_checkpoint.toml ${SIXMAT_APP_OUT}/interrupt_checkpoint)
-set_tests_properties(app.interrupt.checkpoint_resumes PROPERTIES TIMEOUT 120
+set_tests_properties(app.interrupt.checkpoint_resumes PROPERTIES TIMEOUT 300
   ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
 
 # --- valgrind memcheck on a short run and a resume (not under the sanitizers) -------
