@@ -1,12 +1,11 @@
 #include "cli.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
+#include <cstdlib>
 #include <stdexcept>
+
+#include "checkpoint_io.h"
 
 namespace sixmat::cli {
 
@@ -89,30 +88,8 @@ fs::path output_path(const fs::path& out_dir, const std::string& requested, bool
 }
 
 void write_file_atomically(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp" + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::runtime_error(file.string() + ": cannot write: " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string why = std::strerror(errno);
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw std::runtime_error(file.string() + ": write failed: " + why);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(file.string() + ": write failed: " + std::strerror(errno));
-  }
-  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(file.string() + ": cannot rename into place: " + why);
-  }
+  // Temporary file, fsync, rename, fsync of the folder (checkpoint_io.h).
+  write_file_durably(file, text);
 }
 
 }  // namespace sixmat::cli

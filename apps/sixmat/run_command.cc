@@ -76,7 +76,15 @@ class Checkpointer {
       : plan_(plan),
         def_(lw.definition),
         plugins_(plugin_identities(lw.definition)),
-        rebuilt_hash_(rebuilt_state_hash(*lw.world)) {}
+        rebuilt_hash_(rebuilt_state_hash(*lw.world)) {
+    // Found out now rather than at the first checkpoint, hours into the run.
+    const std::filesystem::path dir = std::filesystem::absolute(plan.checkpoint_file).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) {
+      throw CheckpointError(plan.checkpoint_file.string() + ": the checkpoint's folder " + dir.string() +
+                            " does not exist");
+    }
+  }
 
   void write(const World& world, const TrajectoryWriter* trajectory,
              const std::filesystem::path& trajectory_path, const viz::RunRecorder* recorder,

@@ -178,9 +178,13 @@ sixmat_app_test(missing_file.run CODE 2
 # --- SIGINT: whole frames, outputs flushed, exit 130 ---------------------------
 add_test(NAME app.interrupt.whole_frames
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_test.sh ${SIXMAT_BIN} ${SIXMAT_DATA}/good_interrupt.toml
-          ${SIXMAT_APP_OUT}/interrupt)
+          ${CMAKE_CURRENT_BINARY_DIR}/out_reliability/interrupt)
 set_tests_properties(app.interrupt.whole_frames PROPERTIES TIMEOUT 60
   ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+
+# The reliability tests below write under their own folder: app.state.clean
+# empties SIXMAT_APP_OUT while tests run in parallel.
+set(SIXMAT_REL_OUT ${CMAKE_CURRENT_BINARY_DIR}/out_reliability)
 
 # --- plugin faults: stopped at the boundary, located (issue 9, point 5) ----------
 # tests/data/fault_<fault>.toml run with the test-only faulty plugin
@@ -202,7 +206,7 @@ foreach(entry IN LISTS SIXMAT_FAULTS)
   list(GET parts 1 code)
   list(GET parts 2 words)
   sixmat_app_test(fault.${fault} CODE ${code} CONTAINS "${words}"
-    RUN run ${SIXMAT_DATA}/fault_${fault}.toml --quiet --out ${SIXMAT_APP_OUT}/fault
+    RUN run ${SIXMAT_DATA}/fault_${fault}.toml --quiet --out ${SIXMAT_REL_OUT}/fault
         --plugin-path ${SIXMAT_FAULTY_DIR})
 endforeach()
 file(GLOB SIXMAT_FAULT_DATA RELATIVE ${SIXMAT_DATA} CONFIGURE_DEPENDS ${SIXMAT_DATA}/fault_*.toml)
@@ -228,7 +232,7 @@ foreach(entry "inchworm_flat|worlds/inchworm_flat.toml|2000|1000"
   list(GET parts 3 split)
   add_test(NAME app.checkpoint.resume_identical.${world}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_resume_test.sh ${SIXMAT_BIN}
-            ${PROJECT_SOURCE_DIR}/${file} ${SIXMAT_APP_OUT}/resume_${world} ${total} ${split})
+            ${PROJECT_SOURCE_DIR}/${file} ${SIXMAT_REL_OUT}/resume_${world} ${total} ${split})
   set_tests_properties(app.checkpoint.resume_identical.${world} PROPERTIES TIMEOUT 300
     ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
 endforeach()
@@ -263,19 +267,19 @@ endforeach()
 # trajectory replaced since the checkpoint.
 add_test(NAME app.checkpoint.refusals
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_refusals_test.sh ${SIXMAT_BIN} ${SIXMAT_DATA}
-          ${SIXMAT_APP_OUT}/checkpoint_refusals ${SIXMAT_FAULTY_DIR} $<TARGET_FILE_DIR:sixmat_test_faulty_v2>)
+          ${SIXMAT_REL_OUT}/checkpoint_refusals ${SIXMAT_FAULTY_DIR} $<TARGET_FILE_DIR:sixmat_test_faulty_v2>)
 set_tests_properties(app.checkpoint.refusals PROPERTIES TIMEOUT 60
   ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
 sixmat_app_test(help.resume CONTAINS "usage: sixmat resume" RUN resume --help)
 sixmat_app_test(usage.checkpoint_every_alone CODE 2 CONTAINS "--checkpoint-every needs --checkpoint FILE"
   RUN run ${SIXMAT_GOOD_WORLD} --checkpoint-every 5)
 sixmat_app_test(checkpoint.missing_file CODE 2
-  CONTAINS "sixmat: error: ${SIXMAT_APP_OUT}/no_such.ckpt: cannot open the checkpoint"
-  RUN resume ${SIXMAT_APP_OUT}/no_such.ckpt)
+  CONTAINS "sixmat: error: ${SIXMAT_REL_OUT}/no_such.ckpt: cannot open the checkpoint"
+  RUN resume ${SIXMAT_REL_OUT}/no_such.ckpt)
 # --- SIGINT with checkpointing on: valid outputs, a checkpoint that resumes ----------
 add_test(NAME app.interrupt.checkpoint_resumes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_checkpoint_test.sh ${SIXMAT_BIN}
-          ${SIXMAT_DATA}/good_interrupt_checkpoint.toml ${SIXMAT_APP_OUT}/interrupt_checkpoint)
+          ${SIXMAT_DATA}/good_interrupt_checkpoint.toml ${SIXMAT_REL_OUT}/interrupt_checkpoint)
 set_tests_properties(app.interrupt.checkpoint_resumes PROPERTIES TIMEOUT 300
   ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
 
@@ -286,7 +290,7 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
 elseif(SIXMAT_VALGRIND)
   add_test(NAME app.valgrind.memcheck
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/valgrind_test.sh ${SIXMAT_BIN}
-            ${PROJECT_SOURCE_DIR}/worlds/inchworm_flat.toml ${SIXMAT_APP_OUT}/valgrind
+            ${PROJECT_SOURCE_DIR}/worlds/inchworm_flat.toml ${SIXMAT_REL_OUT}/valgrind
             ${PROJECT_SOURCE_DIR}/tests/valgrind.supp)
   set_tests_properties(app.valgrind.memcheck PROPERTIES LABELS valgrind TIMEOUT 300
     ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
@@ -304,7 +308,7 @@ foreach(entry
   list(GET parts 1 words)
   sixmat_app_test(path.refuses_${stem} CODE 2
     CONTAINS "sixmat: error: ${SIXMAT_DATA}/path_${stem}.toml: ${words}"
-    RUN run ${SIXMAT_DATA}/path_${stem}.toml --quiet --out ${SIXMAT_APP_OUT}/paths/inner)
+    RUN run ${SIXMAT_DATA}/path_${stem}.toml --quiet --out ${SIXMAT_REL_OUT}/paths/inner)
 endforeach()
 file(GLOB SIXMAT_PATH_DATA RELATIVE ${SIXMAT_DATA} CONFIGURE_DEPENDS ${SIXMAT_DATA}/path_*.toml)
 foreach(file IN LISTS SIXMAT_PATH_DATA)
@@ -314,4 +318,8 @@ foreach(file IN LISTS SIXMAT_PATH_DATA)
   endif()
 endforeach()
 sixmat_app_test(path.allowed_with_flag LACKS "error"
-  RUN run ${SIXMAT_DATA}/path_dotdot_metrics.toml --quiet --allow-any-path --out ${SIXMAT_APP_OUT}/paths/inner)
+  RUN run ${SIXMAT_DATA}/path_dotdot_metrics.toml --quiet --allow-any-path --out ${SIXMAT_REL_OUT}/paths/inner)
+sixmat_app_test(checkpoint.folder_missing CODE 2
+  CONTAINS "no_such_folder/run.ckpt: the checkpoint's folder" "does not exist"
+  RUN run ${SIXMAT_GOOD_WORLD} --quiet --steps 1 --out ${SIXMAT_REL_OUT}/ckfolder
+      --checkpoint ${SIXMAT_REL_OUT}/no_such_folder/run.ckpt)
