@@ -113,10 +113,14 @@ std::vector<fs::path> write_metrics_plots(const fs::path& csv, const fs::path& p
   LinePlot progress{has_progress ? "Progress along the terrain" : "Distance from the start",
                     "time",
                     has_progress ? "progress (terrain's unit)" : "|centroid - start|",
-                    {}};
-  LinePlot speed{"Centroid speed", "time", "speed (length / time)", {}};
+                    {},
+                    false,
+                    false,
+                    ""};
+  LinePlot speed{"Centroid speed", "time", "speed (length / time)", {}, false, false, ""};
   for (std::size_t e = 0; e < names.size(); ++e) {
-    Series p{names[e], {}, {}, static_cast<int>(e)}, s{names[e], {}, {}, static_cast<int>(e)};
+    Series p{names[e], {}, {}, static_cast<int>(e), Mark::Line, {}},
+        s{names[e], {}, {}, static_cast<int>(e), Mark::Line, {}};
     const std::size_t r0 = rows[e].front();
     for (std::size_t k = 0; k < rows[e].size(); ++k) {
       const std::size_t r = rows[e][k];

@@ -36,6 +36,16 @@ struct Range {
   }
 };
 
+// One axis: linear, or log10 (values <= 0 have no place and count as gaps).
+struct Axis {
+  bool log = false;
+  Range range;  // in axis units (log10 of the value on a log axis)
+  double unit(double v) const {
+    if (!log) return v;
+    return v > 0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN();
+  }
+};
+
 std::string tick_label(double v, double step) {
   const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
   char buf[48];
@@ -43,6 +53,40 @@ std::string tick_label(double v, double step) {
   std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(r) < 0.5 * step ? 0.0 : r);
   return buf;
 }
+
+std::string log_tick_label(double v) {
+  char buf[48];
+  const double e = std::log10(v);
+  if (std::abs(e) < 4)
+    std::snprintf(buf, sizeof buf, "%g", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.0e", v);
+  return buf;
+}
+
+// Tick positions (axis units) and their labels.
+struct Ticks {
+  std::vector<double> at;
+  std::vector<std::string> label;
+};
+
+Ticks axis_ticks(const Axis& a, int target) {
+  Ticks t;
+  if (a.log) {
+    for (double v : log_ticks(std::pow(10.0, a.range.lo), std::pow(10.0, a.range.hi))) {
+      t.at.push_back(std::log10(v));
+      t.label.push_back(log_tick_label(v));
+    }
+    return t;
+  }
+  t.at = nice_ticks(a.range.lo, a.range.hi, target);
+  const double step = t.at.size() > 1 ? t.at[1] - t.at[0] : 1.0;
+  for (double v : t.at) t.label.push_back(tick_label(v, step));
+  return t;
+}
+
+bool draws_line(Mark m) { return m != Mark::Points; }
+bool draws_points(Mark m) { return m != Mark::Line; }
 
 }  // namespace
 
@@ -55,57 +99,78 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return out;
 }
 
-void write_line_plot(const LinePlot& plot, const std::filesystem::path& file, int width,
-                     int height) {
-  Range xr, yr;
-  for (const Series& s : plot.series) {
-    for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
-      if (std::isfinite(s.x[k]) && std::isfinite(s.y[k])) xr.add(s.x[k]), yr.add(s.y[k]);
+std::vector<double> log_ticks(double lo, double hi) {
+  std::vector<double> out;
+  if (!(lo > 0) || !(hi > lo) || !std::isfinite(hi)) return out;
+  const int first = static_cast<int>(std::floor(std::log10(lo))),
+            last = static_cast<int>(std::ceil(std::log10(hi)));
+  const bool fine = std::log10(hi) - std::log10(lo) < 2.5;
+  const int step = std::max(1, (last - first + 7) / 8);  // at most ~8 decade labels
+  for (int e = first; e <= last; ++e) {
+    const double decade = std::pow(10.0, e);
+    for (double f : {1.0, 2.0, 5.0}) {
+      if (f != 1.0 && !fine) continue;
+      if (f == 1.0 && (e - first) % step != 0) continue;
+      const double v = f * decade;
+      if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) out.push_back(v);
     }
   }
-  if (xr.empty())
-    throw std::invalid_argument("nothing to plot for '" + plot.title + "': no finite points");
-  if (xr.hi - xr.lo <= 0) xr.widen(0);
-  yr.widen(0.06);
+  return out;
+}
+
+void write_line_plot(const LinePlot& plot, const std::filesystem::path& file, int width,
+                     int height) {
+  Axis xa{plot.log_x, {}}, ya{plot.log_y, {}};
+  for (const Series& s : plot.series) {
+    for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
+      const double x = xa.unit(s.x[k]), y = ya.unit(s.y[k]);
+      if (std::isfinite(x) && std::isfinite(y)) xa.range.add(x), ya.range.add(y);
+    }
+  }
+  if (xa.range.empty())
+    throw std::invalid_argument("nothing to plot for '" + plot.title + "': no finite points" +
+                                (plot.log_x || plot.log_y ? " (log axes need values > 0)" : ""));
+  if (xa.range.hi - xa.range.lo <= 0 || xa.log) xa.range.widen(xa.log ? 0.04 : 0);
+  ya.range.widen(0.06);
 
   Canvas canvas(width, height);
   cairo_t* cr = canvas.cr();
   const double fs = font_size(width, height);
   const double left = 5.8 * fs, right = width - 1.6 * fs, top = 3.4 * fs,
                bottom = height - 3.8 * fs;
+  const Range& xr = xa.range;
+  const Range& yr = ya.range;
   auto px = [&](double x) { return left + (x - xr.lo) / (xr.hi - xr.lo) * (right - left); };
   auto py = [&](double y) { return bottom - (y - yr.lo) / (yr.hi - yr.lo) * (bottom - top); };
 
   canvas.text(plot.title, left, 1.1 * fs, 1.3 * fs, kInk, Align::Start, Align::Start, true);
   // Grid and ticks.
-  const std::vector<double> xt = nice_ticks(xr.lo, xr.hi, std::max(3, width / 140));
-  const std::vector<double> yt = nice_ticks(yr.lo, yr.hi, std::max(3, height / 90));
-  const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0,
-               ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
+  const Ticks xt = axis_ticks(xa, std::max(3, width / 140));
+  const Ticks yt = axis_ticks(ya, std::max(3, height / 90));
   cairo_set_line_width(cr, 1.0);
-  for (double x : xt) {
+  for (std::size_t k = 0; k < xt.at.size(); ++k) {
+    const double x = std::round(px(xt.at[k])) + 0.5;
     canvas.set_colour(kGrid);
-    cairo_move_to(cr, std::round(px(x)) + 0.5, top);
-    cairo_line_to(cr, std::round(px(x)) + 0.5, bottom);
+    cairo_move_to(cr, x, top);
+    cairo_line_to(cr, x, bottom);
     cairo_stroke(cr);
     canvas.set_colour(kInk);
-    cairo_move_to(cr, std::round(px(x)) + 0.5, bottom);
-    cairo_line_to(cr, std::round(px(x)) + 0.5, bottom + 0.4 * fs);
+    cairo_move_to(cr, x, bottom);
+    cairo_line_to(cr, x, bottom + 0.4 * fs);
     cairo_stroke(cr);
-    canvas.text(tick_label(x, xstep), px(x), bottom + 0.6 * fs, 0.9 * fs, kInk, Align::Centre,
-                Align::Start);
+    canvas.text(xt.label[k], x, bottom + 0.6 * fs, 0.9 * fs, kInk, Align::Centre, Align::Start);
   }
-  for (double y : yt) {
+  for (std::size_t k = 0; k < yt.at.size(); ++k) {
+    const double y = std::round(py(yt.at[k])) + 0.5;
     canvas.set_colour(kGrid);
-    cairo_move_to(cr, left, std::round(py(y)) + 0.5);
-    cairo_line_to(cr, right, std::round(py(y)) + 0.5);
+    cairo_move_to(cr, left, y);
+    cairo_line_to(cr, right, y);
     cairo_stroke(cr);
     canvas.set_colour(kInk);
-    cairo_move_to(cr, left - 0.4 * fs, std::round(py(y)) + 0.5);
-    cairo_line_to(cr, left, std::round(py(y)) + 0.5);
+    cairo_move_to(cr, left - 0.4 * fs, y);
+    cairo_line_to(cr, left, y);
     cairo_stroke(cr);
-    canvas.text(tick_label(y, ystep), left - 0.6 * fs, py(y), 0.9 * fs, kInk, Align::End,
-                Align::Centre);
+    canvas.text(yt.label[k], left - 0.6 * fs, y, 0.9 * fs, kInk, Align::End, Align::Centre);
   }
   canvas.set_colour(kInk);
   cairo_rectangle(cr, left + 0.5, top + 0.5, right - left, bottom - top);
@@ -118,56 +183,121 @@ void write_line_plot(const LinePlot& plot, const std::filesystem::path& file, in
   canvas.text(plot.y_label, 0, 0, fs, kInk, Align::Centre, Align::Centre);
   cairo_restore(cr);
 
-  // Lines, clipped to the plot area.
+  // Lines, points and rings, clipped to the plot area.
+  const double dot = std::max(2.5, 0.28 * fs), ring = std::max(5.0, 0.6 * fs);
+  auto colour_of = [&](std::size_t s) {
+    const Series& ser = plot.series[s];
+    return series_colour(ser.colour >= 0 ? ser.colour : static_cast<int>(s));
+  };
   cairo_save(cr);
   cairo_rectangle(cr, left, top, right - left, bottom - top);
   cairo_clip(cr);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  cairo_set_line_width(cr, std::max(1.5, 0.16 * fs));
   for (std::size_t s = 0; s < plot.series.size(); ++s) {
     const Series& ser = plot.series[s];
-    cairo_new_path(cr);
-    bool pen = false;
-    for (std::size_t k = 0; k < ser.x.size() && k < ser.y.size(); ++k) {
-      if (!std::isfinite(ser.x[k]) || !std::isfinite(ser.y[k])) {
-        pen = false;
-        continue;
+    const std::size_t n = std::min(ser.x.size(), ser.y.size());
+    auto point = [&](std::size_t k, double& x, double& y) {
+      x = xa.unit(ser.x[k]), y = ya.unit(ser.y[k]);
+      return std::isfinite(x) && std::isfinite(y);
+    };
+    canvas.set_colour(colour_of(s));
+    if (draws_line(ser.mark)) {
+      cairo_set_line_width(cr, std::max(1.5, 0.16 * fs));
+      cairo_new_path(cr);
+      bool pen = false;
+      for (std::size_t k = 0; k < n; ++k) {
+        double x, y;
+        if (!point(k, x, y)) {
+          pen = false;
+          continue;
+        }
+        if (pen)
+          cairo_line_to(cr, px(x), py(y));
+        else
+          cairo_move_to(cr, px(x), py(y));
+        pen = true;
       }
-      if (pen)
-        cairo_line_to(cr, px(ser.x[k]), py(ser.y[k]));
-      else
-        cairo_move_to(cr, px(ser.x[k]), py(ser.y[k]));
-      pen = true;
+      cairo_stroke(cr);
     }
-    canvas.set_colour(series_colour(ser.colour >= 0 ? ser.colour : static_cast<int>(s)));
-    cairo_stroke(cr);
+    if (draws_points(ser.mark)) {
+      for (std::size_t k = 0; k < n; ++k) {
+        double x, y;
+        if (!point(k, x, y)) continue;
+        cairo_new_path(cr);
+        cairo_arc(cr, px(x), py(y), dot, 0, 2 * 3.14159265358979323846);
+        cairo_fill(cr);
+      }
+    }
+    canvas.set_colour(kInk);
+    cairo_set_line_width(cr, std::max(1.2, 0.12 * fs));
+    for (std::size_t k : ser.highlighted) {
+      double x, y;
+      if (k >= n || !point(k, x, y)) continue;
+      cairo_new_path(cr);
+      cairo_arc(cr, px(x), py(y), ring, 0, 2 * 3.14159265358979323846);
+      cairo_stroke(cr);
+    }
   }
   cairo_restore(cr);
 
-  // Legend, top left inside the axes.
+  // Legend inside the axes, in the emptiest corner; the ring entry last when any
+  // point is ringed.
+  bool any_ring = false;
+  for (const Series& s : plot.series) any_ring = any_ring || !s.highlighted.empty();
+  const bool ring_row = any_ring && !plot.highlight_name.empty();
   if (!plot.series.empty()) {
-    double w = 0;
+    double w = ring_row ? canvas.text_width(plot.highlight_name, 0.9 * fs) : 0;
     for (const Series& s : plot.series) w = std::max(w, canvas.text_width(s.name, 0.9 * fs));
+    const std::size_t rows = plot.series.size() + (ring_row ? 1 : 0);
     const double row = 1.4 * fs, pad = 0.6 * fs, swatch = 1.8 * fs;
-    const double bw = pad + swatch + 0.5 * fs + w + pad,
-                 bh = 2 * pad + row * (plot.series.size() - 1) + fs;
-    const double x0 = left + 0.8 * fs, y0 = top + 0.8 * fs;
+    const double bw = pad + swatch + 0.5 * fs + w + pad, bh = 2 * pad + row * (rows - 1) + fs;
+    // The corner whose box covers the fewest data points (ties: top left first).
+    double x0 = 0, y0 = 0;
+    std::size_t fewest = static_cast<std::size_t>(-1);
+    for (int corner = 0; corner < 4; ++corner) {
+      const double cx = corner % 2 == 0 ? left + 0.8 * fs : right - 0.8 * fs - bw,
+                   cy = corner < 2 ? top + 0.8 * fs : bottom - 0.8 * fs - bh;
+      std::size_t covered = 0;
+      for (const Series& ser : plot.series) {
+        for (std::size_t k = 0; k < ser.x.size() && k < ser.y.size(); ++k) {
+          const double x = px(xa.unit(ser.x[k])), y = py(ya.unit(ser.y[k]));
+          covered += x >= cx - dot && x <= cx + bw + dot && y >= cy - dot && y <= cy + bh + dot;
+        }
+      }
+      if (covered < fewest) fewest = covered, x0 = cx, y0 = cy;
+    }
     canvas.rounded_rect(x0, y0, bw, bh, 0.4 * fs);
     canvas.set_colour({1, 1, 1}, 0.88);
     cairo_fill_preserve(cr);
     canvas.set_colour({0.7, 0.72, 0.76});
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
+    const double text_x = x0 + pad + swatch + 0.5 * fs;
     for (std::size_t s = 0; s < plot.series.size(); ++s) {
       const double cy = y0 + pad + 0.5 * fs + row * s;
-      cairo_move_to(cr, x0 + pad, cy);
-      cairo_line_to(cr, x0 + pad + swatch, cy);
       const Series& ser = plot.series[s];
-      canvas.set_colour(series_colour(ser.colour >= 0 ? ser.colour : static_cast<int>(s)));
-      cairo_set_line_width(cr, std::max(2.0, 0.2 * fs));
+      canvas.set_colour(colour_of(s));
+      if (draws_line(ser.mark)) {
+        cairo_move_to(cr, x0 + pad, cy);
+        cairo_line_to(cr, x0 + pad + swatch, cy);
+        cairo_set_line_width(cr, std::max(2.0, 0.2 * fs));
+        cairo_stroke(cr);
+      }
+      if (draws_points(ser.mark)) {
+        cairo_new_path(cr);
+        cairo_arc(cr, x0 + pad + 0.5 * swatch, cy, dot, 0, 2 * 3.14159265358979323846);
+        cairo_fill(cr);
+      }
+      canvas.text(ser.name, text_x, cy, 0.9 * fs, kInk, Align::Start, Align::Centre);
+    }
+    if (ring_row) {
+      const double cy = y0 + pad + 0.5 * fs + row * plot.series.size();
+      canvas.set_colour(kInk);
+      cairo_set_line_width(cr, std::max(1.2, 0.12 * fs));
+      cairo_new_path(cr);
+      cairo_arc(cr, x0 + pad + 0.5 * swatch, cy, ring, 0, 2 * 3.14159265358979323846);
       cairo_stroke(cr);
-      canvas.text(ser.name, x0 + pad + swatch + 0.5 * fs, cy, 0.9 * fs, kInk, Align::Start,
-                  Align::Centre);
+      canvas.text(plot.highlight_name, text_x, cy, 0.9 * fs, kInk, Align::Start, Align::Centre);
     }
   }
   canvas.write_png(file);

@@ -60,17 +60,53 @@ TEST(Metrics, OneRowPerEntityWithObservableColumns) {
   EXPECT_EQ(t.values[t.column("w_l")][1], -1.0);
 }
 
+TEST(Plots, LogTicksArePowersOfTenAndFillShortRanges) {
+  EXPECT_EQ(log_ticks(1, 1000), (std::vector<double>{1, 10, 100, 1000}));
+  EXPECT_EQ(log_ticks(1, 50), (std::vector<double>{1, 2, 5, 10, 20, 50}));
+  EXPECT_TRUE(log_ticks(0, 10).empty());
+  EXPECT_LE(log_ticks(1e-12, 1e12).size(), 13u);
+}
+
+TEST(Plots, LogLogPlotSkipsNonPositiveValuesAndRingsHighlightedPoints) {
+  ScratchDir dir;
+  Series front{"method", {1e-3, 1e-2, 1e-1, 0, 1}, {1e2, 1e1, 1, 5, -1},
+               -1,       Mark::LineAndPoints,      {}};
+  LinePlot plain{"Cost against error", "cost", "error", {front}, true, true, ""};
+  write_line_plot(plain, dir / "plain.png", 500, 300);
+  front.highlighted = {0, 2};
+  LinePlot ringed = plain;
+  ringed.series = {front};
+  ringed.highlight_name = "Pareto front";
+  write_line_plot(ringed, dir / "ringed.png", 500, 300);
+  Png a(dir / "plain.png"), b(dir / "ringed.png");
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(b.ok());
+  int differing = 0;
+  for (int y = 0; y < 300; ++y)
+    for (int x = 0; x < 500; ++x) differing += (a.pixel(x, y) - b.pixel(x, y)).norm() > 0.1;
+  EXPECT_GT(differing, 50);  // rings and their legend row
+  LinePlot only_negative = plain;
+  only_negative.series = {{"s", {-1, 0}, {1, 2}, -1, Mark::Points, {}}};
+  EXPECT_THROW(write_line_plot(only_negative, dir / "n.png"), std::invalid_argument);
+}
+
 TEST(Plots, LinePlotAndMetricsPlotsArePictures) {
   ScratchDir dir;
   EXPECT_EQ(nice_ticks(0, 10, 5), (std::vector<double>{0, 2, 4, 6, 8, 10}));
   LinePlot plot{
-      "Test", "time", "value", {{"a", {0, 1, 2}, {0, 1, 4}, -1}, {"b", {0, 2}, {1, 1}, -1}}};
+      "Test",
+      "time",
+      "value",
+      {{"a", {0, 1, 2}, {0, 1, 4}, -1, Mark::Line, {}}, {"b", {0, 2}, {1, 1}, -1, Mark::Line, {}}},
+      false,
+      false,
+      ""};
   write_line_plot(plot, dir / "plot.png", 500, 300);
   Png png(dir / "plot.png");
   ASSERT_TRUE(png.ok());
   EXPECT_EQ(png.width(), 500);
   EXPECT_EQ(png.height(), 300);
-  EXPECT_THROW(write_line_plot(LinePlot{"Empty", "x", "y", {}}, dir / "e.png"),
+  EXPECT_THROW(write_line_plot(LinePlot{"Empty", "x", "y", {}, false, false, ""}, dir / "e.png"),
                std::invalid_argument);
 
   auto world = test::beam_world();
