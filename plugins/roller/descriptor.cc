@@ -26,7 +26,7 @@ const ParamSpec kParams[] = {
      "the 20 of phi = -20 w + ...: the rim speed the drive aims at (model.md 3)"},
     {"beam_radius", ParamType::Number, 1.224744871391589, "", 0.0, 100.0, "", nullptr, 0, "length",
      "a beam hits terrain closer than this to its line; sqrt(1.5) (model.md 3)"},
-    {"damping", ParamType::Number, 0.999, "", 0.0, 1.0, "", nullptr, 0, "",
+    {"damping", ParamType::Number, 0.999, "", 0.0, 1.0, "", nullptr, 0, "factor per step",
      "d_i of every particle, the factor on v per step (model.md 3)"},
 };
 constexpr std::uint32_t kParamCount = sizeof(kParams) / sizeof(kParams[0]);
