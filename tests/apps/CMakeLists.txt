@@ -276,7 +276,7 @@ sixmat_app_test(usage.checkpoint_every_alone CODE 2 CONTAINS "--checkpoint-every
 sixmat_app_test(checkpoint.missing_file CODE 2
   CONTAINS "sixmat: error: ${SIXMAT_REL_OUT}/no_such.ckpt: cannot open the checkpoint"
   RUN resume ${SIXMAT_REL_OUT}/no_such.ckpt)
-# --- SIGINT with checkpointing on: valid outputs, a checkpoint that resumes ----------
+# --- SIGTERM with checkpointing on: valid outputs, a checkpoint that resumes ----------
 add_test(NAME app.interrupt.checkpoint_resumes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt_checkpoint_test.sh ${SIXMAT_BIN}
           ${SIXMAT_DATA}/good_interrupt_checkpoint.toml ${SIXMAT_REL_OUT}/interrupt_checkpoint)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# SIGINT during a checkpointed run: the run finishes its step, flushes its
+# SIGTERM (as a batch system sends it) during a checkpointed run: the run finishes its step, flushes its
 # outputs, writes a checkpoint and exits 130, leaving whole trajectory frames
 # and whole metrics rows. The checkpoint resumes, and the resumed run ends
 # with the same state and the same trajectory and metrics files, byte for
@@ -31,7 +31,7 @@ for _ in $(seq 200); do
   sleep 0.05
 done
 sleep 0.2
-kill -INT "$pid"
+kill -TERM "$pid"
 wait "$pid"; status=$?
 [ "$status" -eq 130 ] || fail "exit status $status, expected 130: $(cat "$out/run.err")"
 stopped=$(sed -n 's/.*interrupted after step \([0-9]*\).*/\1/p' "$out/run.err")
