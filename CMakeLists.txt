@@ -12,6 +12,7 @@ endif()
 option(SIXMAT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SIXMAT_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SIXMAT_VALIDATE "Validation checks (NaN scans, bound checks) in the step" OFF)
+option(SIXMAT_FUZZ "The libFuzzer target over the world loader (clang; the fuzz preset)" OFF)
 
 # Bit-reproducible floating point: no contraction into FMA, no fast-math.
 add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra -pedantic)
@@ -52,6 +53,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/apps/sixmat/CMakeLists.txt)
   add_subdirectory(apps/sixmat)
 endif()
 
+if(SIXMAT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(SIXMAT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

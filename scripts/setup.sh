@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libboost-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcairo2-dev python3-ase
+  clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

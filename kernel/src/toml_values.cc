@@ -21,6 +21,12 @@ std::string range_text(double lo, double hi) {
 }
 }  // namespace
 
+std::string shown(const std::string& s) {
+  constexpr std::size_t kShown = 60;
+  if (s.size() <= kShown) return s;
+  return s.substr(0, kShown) + "... (" + std::to_string(s.size()) + " bytes)";
+}
+
 const char* toml_type_name(const toml::node& node) {
   switch (node.type()) {
     case toml::node_type::table: return "a table";
@@ -52,7 +58,7 @@ void TomlReader::reject_unknown(const toml::table& table, std::initializer_list<
     if (known) continue;
     std::string list;
     for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-    errors_.add(place(key), "unknown key '" + std::string(key.str()) + "' in " + where +
+    errors_.add(place(key), "unknown key '" + shown(std::string(key.str())) + "' in " + where +
                                 " (known keys: " + list + ")");
   }
 }
@@ -181,7 +187,7 @@ std::optional<ParamValue> TomlReader::param(const toml::node& node, const std::s
         if (!found) {
           std::string list = choices;
           for (char& ch : list) if (ch == '|') ch = ',';
-          errors_.add(v.place, "'" + key + "' = \"" + *s + "\" is not one of: " + list);
+          errors_.add(v.place, "'" + key + "' = \"" + shown(*s) + "\" is not one of: " + list);
           return std::nullopt;
         }
       }

@@ -48,6 +48,10 @@ class TomlReader {
   ErrorList& errors_;
 };
 
+/// `s` as a message quotes it: a key or value of megabytes is cut to its start
+/// and its length.
+std::string shown(const std::string& s);
+
 /// "a number", "a string"... for messages.
 const char* toml_type_name(const toml::node& node);
 

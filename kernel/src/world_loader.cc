@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "entity_tables.h"
 #include "toml_values.h"
 
 namespace sixmat {
@@ -17,9 +18,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const char* const kMethods[] = {"paper"};
+constexpr std::size_t kMaxNameLength = 128;  // entity, terrain and plugin names
 
 bool is_entity_name(const std::string& s) {
-  if (s.empty() || s.size() > 128) return false;
+  if (s.empty() || s.size() > kMaxNameLength) return false;
   for (char ch : s) {
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-')) return false;
   }
@@ -39,7 +41,7 @@ void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
     if (auto s = in.string(*n, "method")) {
       bool known = false;
       for (const char* m : kMethods) known = known || *s == m;
-      if (!known) in.errors().add(in.place(*n), "unknown method \"" + *s + "\" (known: paper)");
+      if (!known) in.errors().add(in.place(*n), "unknown method \"" + shown(*s) + "\" (known: paper)");
       sim.method = *s;
     }
   }
@@ -67,7 +69,7 @@ void read_output(TomlReader& in, const toml::table& t, OutputDef& out) {
   if (auto n = t.get("view")) {
     if (auto s = in.string(*n, "view")) {
       if (*s != "top" && *s != "side" && *s != "three_quarter") {
-        in.errors().add(in.place(*n), "unknown view \"" + *s + "\" (known: top, side, three_quarter)");
+        in.errors().add(in.place(*n), "unknown view \"" + shown(*s) + "\" (known: top, side, three_quarter)");
       }
       out.view = *s;
     }
@@ -107,7 +109,7 @@ void read_params(TomlReader& in, const toml::table& t, const std::set<std::strin
       std::string list;
       for (const std::string& o : own_keys) list += (list.empty() ? "" : ", ") + o;
       for (std::uint32_t i = 0; i < d.param_count; ++i) list += std::string(", ") + d.params[i].key;
-      in.errors().add(in.place(key), "unknown key '" + k + "' for plugin '" + c.plugin->name() +
+      in.errors().add(in.place(key), "unknown key '" + shown(k) + "' for plugin '" + c.plugin->name() +
                                          "' (known keys: " + list + ")");
       continue;
     }
@@ -125,6 +127,11 @@ const LoadedPlugin* read_plugin(TomlReader& in, const toml::table& t, const Sour
   }
   auto name = in.string(*n, "plugin");
   if (!name) return nullptr;
+  if (name->size() > kMaxNameLength) {  // never a file name, and too long to echo
+    in.errors().add(in.place(*n), "plugin name \"" + shown(*name) + "\" is longer than " +
+                                      std::to_string(kMaxNameLength) + " characters");
+    return nullptr;
+  }
   try {
     const LoadedPlugin& p = registry.load(*name);
     if (p.descriptor().kind != kind) {
@@ -140,16 +147,15 @@ const LoadedPlugin* read_plugin(TomlReader& in, const toml::table& t, const Sour
   }
 }
 
-// Expands `replicate = { count = [nx, ny, nz], offset = [dx, dy, dz] }` into
-// copies named <name>_<k>, k = (ix ny + iy) nz + iz.
-void read_entity(TomlReader& in, const toml::table& t, const SourcePlace& at, PluginRegistry& registry,
-                 std::vector<ComponentDef>& out) {
-  ComponentDef c;
+EntityTable read_entity(TomlReader& in, const toml::table& t, const SourcePlace& at,
+                        PluginRegistry& registry) {
+  EntityTable e;
+  ComponentDef& c = e.c;
   c.at = at;
   if (auto n = t.get("name")) {
     if (auto s = in.string(*n, "name")) {
       if (!is_entity_name(*s)) {
-        in.errors().add(in.place(*n), "entity name \"" + *s + "\" must be letters, digits, '_' or '-'");
+        in.errors().add(in.place(*n), "entity name \"" + shown(*s) + "\" must be letters, digits, '_' or '-'");
       }
       c.name = *s;
     }
@@ -167,58 +173,8 @@ void read_entity(TomlReader& in, const toml::table& t, const SourcePlace& at, Pl
   c.plugin = read_plugin(in, t, at, PluginKind::Entity, registry);
   if (c.plugin) read_params(in, t, kEntityKeys, c);
 
-  long long counts[3] = {1, 1, 1};
-  double offset[3] = {0, 0, 0};
-  bool replicated = false;
-  if (auto n = t.get("replicate")) {
-    if (auto rt = n->as_table()) {
-      replicated = true;
-      in.reject_unknown(*rt, {"count", "offset"}, "replicate");
-      if (auto cn = rt->get("count")) {
-        if (auto xs = in.numbers(*cn, "replicate.count", 3, 1, static_cast<double>(kMaxReplicas))) {
-          long long total = 1;
-          for (int a = 0; a < 3; ++a) {
-            counts[a] = static_cast<long long>((*xs)[a]);
-            if (static_cast<double>(counts[a]) != (*xs)[a]) {
-              in.errors().add(in.place(*cn), "'replicate.count' must hold whole numbers");
-            }
-            total *= counts[a];
-          }
-          if (total > kMaxReplicas) {
-            in.errors().add(in.place(*cn), "replicate makes " + std::to_string(total) +
-                                               " copies; the limit is " + std::to_string(kMaxReplicas));
-            counts[0] = counts[1] = counts[2] = 1;
-          }
-        }
-      } else {
-        in.errors().add(in.place(*n), "replicate needs 'count' = [nx, ny, nz]");
-      }
-      if (auto on = rt->get("offset")) {
-        if (auto xs = in.numbers(*on, "replicate.offset", 3, -1e6, 1e6)) {
-          for (int a = 0; a < 3; ++a) offset[a] = (*xs)[a];
-        }
-      }
-    } else {
-      in.errors().add(in.place(*n), "'replicate' must be a table { count = [nx, ny, nz], offset = [dx, dy, dz] }");
-    }
-  }
-  if (!replicated) {
-    out.push_back(std::move(c));
-    return;
-  }
-  long long k = 0;
-  for (long long ix = 0; ix < counts[0]; ++ix) {
-    for (long long iy = 0; iy < counts[1]; ++iy) {
-      for (long long iz = 0; iz < counts[2]; ++iz, ++k) {
-        ComponentDef copy = c;
-        copy.name = c.name + "_" + std::to_string(k);
-        copy.replica = k;
-        copy.replicas_left = counts[0] * counts[1] * counts[2] - k;
-        copy.placement.position += Eigen::Vector3d(ix * offset[0], iy * offset[1], iz * offset[2]);
-        out.push_back(std::move(copy));
-      }
-    }
-  }
+  if (auto n = t.get("replicate")) read_replicate(in, *n, e);
+  return e;
 }
 
 void read_terrain(TomlReader& in, const toml::table& t, const SourcePlace& at, std::size_t index,
@@ -228,7 +184,7 @@ void read_terrain(TomlReader& in, const toml::table& t, const SourcePlace& at, s
   c.name = "terrain" + (index == 0 ? std::string() : "_" + std::to_string(index));
   if (auto n = t.get("name")) {
     if (auto s = in.string(*n, "name")) {
-      if (!is_entity_name(*s)) in.errors().add(in.place(*n), "terrain name \"" + *s + "\" must be letters, digits, '_' or '-'");
+      if (!is_entity_name(*s)) in.errors().add(in.place(*n), "terrain name \"" + shown(*s) + "\" must be letters, digits, '_' or '-'");
       c.name = *s;
     }
   }
@@ -272,10 +228,12 @@ void check_unique_names(TomlReader& in, const std::vector<ComponentDef>& list, c
 }  // namespace
 
 WorldDefinition read_world_text(const std::string& text, const std::string& source_name,
-                                PluginRegistry& registry) {
+                                PluginRegistry& registry, const LoadLimits& limits) {
   WorldDefinition def;
   def.file = source_name;
   def.text = text;
+  def.limits = limits;
+  check_world_text(text, source_name, limits);
   toml::table root;
   try {
     root = toml::parse(text, source_name);
@@ -292,9 +250,11 @@ WorldDefinition read_world_text(const std::string& text, const std::string& sour
     else errors.add(in.place(*n), "'simulation' must be a table: write [simulation]");
   }
   if (auto n = root.get("entity")) {
+    std::vector<EntityTable> tables;
     for_each_table(in, *n, "entity", [&](const toml::table& t, const SourcePlace& at) {
-      read_entity(in, t, at, registry, def.entities);
+      tables.push_back(read_entity(in, t, at, registry));
     });
+    expand_entities(in, tables, limits, def.entities);
   }
   if (auto n = root.get("terrain")) {
     std::size_t index = 0;
@@ -315,12 +275,13 @@ WorldDefinition read_world_text(const std::string& text, const std::string& sour
   return def;
 }
 
-WorldDefinition read_world_file(const fs::path& file, PluginRegistry& registry) {
+WorldDefinition read_world_file(const fs::path& file, PluginRegistry& registry,
+                                const LoadLimits& limits) {
   std::ifstream f(file, std::ios::binary);
   if (!f) throw InputError({file.string() + ": cannot open the world file"});
   std::ostringstream ss;
   ss << f.rdbuf();
-  return read_world_text(ss.str(), file.string(), registry);
+  return read_world_text(ss.str(), file.string(), registry, limits);
 }
 
 std::unique_ptr<World> build_world(const WorldDefinition& def) {
@@ -347,8 +308,9 @@ std::unique_ptr<World> build_world(const WorldDefinition& def) {
     // Refuse an oversized crowd as soon as its size is known, before the
     // copies are made: each copy of a replicate has as many particles.
     const long long n = e->particle_count();
-    if (moving + n * c.replicas_left > kMaxMovingParticles) {
-      errors.add(c.at, "the entities would have more than " + std::to_string(kMaxMovingParticles) +
+    const long long limit = def.limits.moving_particles;
+    if (moving + n * c.replicas_left > limit) {  // n < 2^31, replicas_left <= kMaxEntities
+      errors.add(c.at, "the entities would have more than " + std::to_string(limit) +
                            " moving particles ('" + c.name + "' has " + std::to_string(n) +
                            (c.replicas_left > 1 ? ", times " + std::to_string(c.replicas_left) + " copies" : "") + ")");
       break;
@@ -356,11 +318,24 @@ std::unique_ptr<World> build_world(const WorldDefinition& def) {
     moving += n;
     builder.add_entity(c.name, c.plugin->name(), std::move(e), c.placement);
   }
+  long long statics = 0;
   for (const ComponentDef& c : def.terrains) {
     PluginError err;
     auto t = c.plugin->create_terrain(c.params, err);
-    if (!t) refusal(c, err);
-    else builder.add_terrain(c.name, c.plugin->name(), std::move(t));
+    if (!t) {
+      refusal(c, err);
+      continue;
+    }
+    // Terrains place their particles only when the World is built: their
+    // sum is checked here, before that allocation (written so as not to overflow).
+    const long long n = t->particle_count(), limit = def.limits.static_particles;
+    if (n > limit - statics) {
+      errors.add(c.at, "the terrains would have more than " + std::to_string(limit) +
+                           " static particles ('" + c.name + "' has " + std::to_string(n) + ")");
+      break;
+    }
+    statics += n;
+    builder.add_terrain(c.name, c.plugin->name(), std::move(t));
   }
   errors.throw_if_any();
   WorldSettings s;

@@ -11,15 +11,10 @@
 #include "input_error.h"
 #include "plugin_library.h"
 #include "world.h"
+#include "world_limits.h"
 
 namespace sixmat {
 
-/// Largest step count a world file or --steps may ask for.
-inline constexpr long long kMaxSteps = 1'000'000'000'000LL;
-/// Largest number of copies one `replicate` may make.
-inline constexpr long long kMaxReplicas = 1'000'000;
-/// Largest number of moving particles a world may have.
-inline constexpr long long kMaxMovingParticles = 20'000'000;
 
 struct SimulationDef {
   double time_step = 0.01;
@@ -56,6 +51,7 @@ struct OutputDef {
 struct WorldDefinition {
   std::string file;  // as given, for messages
   std::string text;  // the file's text (checkpoints keep it)
+  LoadLimits limits;  // what it was read under; build_world keeps to them too
   SimulationDef simulation;
   std::vector<ComponentDef> entities;
   std::vector<ComponentDef> terrains;
@@ -64,10 +60,11 @@ struct WorldDefinition {
 
 /// Reads and checks a world file; plugins are loaded from `registry`.
 /// Throws InputError with every problem as `file:line:col: message`.
-WorldDefinition read_world_file(const std::filesystem::path& file, PluginRegistry& registry);
+WorldDefinition read_world_file(const std::filesystem::path& file, PluginRegistry& registry,
+                                const LoadLimits& limits = {});
 /// The same from text; `source_name` stands for the file in messages.
 WorldDefinition read_world_text(const std::string& text, const std::string& source_name,
-                                PluginRegistry& registry);
+                                PluginRegistry& registry, const LoadLimits& limits = {});
 
 /// Creates the entities and terrains and builds the World. Throws InputError
 /// when a plugin refuses its parameters (naming the key's place) or the

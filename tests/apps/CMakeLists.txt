@@ -87,6 +87,31 @@ foreach(entry IN LISTS SIXMAT_BAD_FILES)
     CONTAINS "sixmat: error: ${SIXMAT_DATA}/${stem}.toml:${place}: " "${words}"
     RUN check ${SIXMAT_DATA}/${stem}.toml)
 endforeach()
+# Limits (issue 9): absurd sizes are refused at load, before any allocation,
+# in a few megabytes of memory.
+set(SIXMAT_LIMIT_FILES
+  "bad_flat_terrain_huge|9:8|size = [1000000, 1000000] gives 1000000000000 particles"
+  "bad_replicate_billion|5:23|replicate makes 1000000000 copies"
+  "bad_moving_total|6:13|more than 20000000 moving particles ('worm' has 62, times 400000 copies)"
+  "bad_static_total|13:1|more than 200000000 static particles ('terrain_1' has 199996164)"
+  "bad_key_too_deep|4:2|a dotted key with more than 64 parts"
+  "bad_nesting_too_deep|5:76|more than 64 arrays or inline tables open at once"
+  "bad_plugin_name_too_long|4:10|... (200 bytes)\" is longer than 128 characters")
+foreach(entry IN LISTS SIXMAT_LIMIT_FILES)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 stem)
+  list(GET parts 1 place)
+  list(GET parts 2 words)
+  sixmat_app_test(check.${stem} CODE 2
+    CONTAINS "sixmat: error: ${SIXMAT_DATA}/${stem}.toml:${place}: " "${words}"
+    RUN check ${SIXMAT_DATA}/${stem}.toml)
+  set_tests_properties(app.check.${stem} PROPERTIES TIMEOUT 20)
+endforeach()
+sixmat_app_test(check.bad_entities_total CODE 2
+  CONTAINS "${SIXMAT_DATA}/bad_entities_total.toml:13:13: " "more than 1000000 entities (this replicate makes 1000000 copies, after 1000000 entities before it)"
+  RUN check ${SIXMAT_DATA}/bad_entities_total.toml --plugin-path $<TARGET_FILE_DIR:sixmat_test_probe>)
+sixmat_app_test(usage.run_steps_huge CODE 2 CONTAINS "--steps must be a whole number from 0 to 1000000000000,"
+  RUN run ${SIXMAT_GOOD_WORLD} --steps 1000000000000000000)
 # Every bad file in tests/data/ is in the list above.
 file(GLOB SIXMAT_BAD_DATA RELATIVE ${SIXMAT_DATA} CONFIGURE_DEPENDS ${SIXMAT_DATA}/bad_*.toml)
 foreach(file IN LISTS SIXMAT_BAD_DATA)

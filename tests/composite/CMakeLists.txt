@@ -72,3 +72,7 @@ if(SIXMAT_COMPOSITE_PLUGIN_TARGETS)
     add_dependencies(${test} ${SIXMAT_COMPOSITE_PLUGIN_TARGETS})
   endforeach()
 endif()
+sixmat_add_test(composite_limits_test SOURCES limits_test.cc)
+target_compile_definitions(composite_limits_test PRIVATE
+  SIXMAT_PROBE_PLUGIN_DIR="${SIXMAT_PROBE_PLUGIN_DIR}")
+add_dependencies(composite_limits_test sixmat_test_probe ${SIXMAT_COMPOSITE_PLUGIN_TARGETS})
