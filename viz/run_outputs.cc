@@ -94,8 +94,7 @@ std::vector<Track> RunRecorder::tracks(const World& world) const {
   return tracks_up_to(world, track_points_, nullptr);
 }
 
-RunReport RunRecorder::finish(const World& world) {
-  RunReport report;
+void RunRecorder::record_final(const World& world) {
   // The final state always closes the track, the metrics and the animation.
   if (world.step_count != last_track_) {
     for (std::size_t e = 0; e < world.layout.entities.size(); ++e) {
@@ -112,6 +111,11 @@ RunReport RunRecorder::finish(const World& world) {
   if (!spec_.animation.empty() && (frames_.empty() || frames_.back().step != world.step_count)) {
     record_frame(world);
   }
+}
+
+RunReport RunRecorder::finish(const World& world) {
+  RunReport report;
+  record_final(world);
   const PictureSpec& ps = spec_.picture;
   const std::string title = ps.title.empty() ? entities_title(world) : ps.title;
   if (!spec_.image.empty()) {

@@ -64,6 +64,9 @@ class RunRecorder {
 
   /// Call after every step; records what is due at world.step_count.
   void after_step(const World& world);
+  /// Records the final state (track point, metrics row, animation frame) if
+  /// not yet recorded; finish() does it too.
+  void record_final(const World& world);
   /// Records the final state if not yet recorded, then writes the picture,
   /// the animation and the plots. Throws NothingToDraw or std::runtime_error.
   RunReport finish(const World& world);

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include "interrupt.h"
 #include "run_outputs.h"
@@ -211,6 +212,10 @@ int run_world(LoadedWorld& lw, const RunPlan& plan, const ResumePoint* resume) {
       if (recorder) {
         PhaseTimer t(world.profile, Phase::Output, world.step_count % kProfileEvery == 0,
                      static_cast<double>(kProfileEvery));
+        // Metrics rows are due with the frames: held like them, so that a
+        // second signal cannot cut a block of rows (and costs nothing between).
+        std::optional<SignalsHeld> held;
+        if (on_schedule) held.emplace();
         recorder->after_step(world);
       }
       // The checkpoint records the outputs as the schedule has them, before
@@ -250,6 +255,10 @@ int run_world(LoadedWorld& lw, const RunPlan& plan, const ResumePoint* resume) {
   if (recorder) {
     // Pictures of whatever was reached, also after a runtime failure.
     try {
+      {
+        SignalsHeld held;  // the closing metrics row is written whole
+        recorder->record_final(world);
+      }
       const viz::RunReport report = recorder->finish(world);
       if (!quiet) {
         for (const auto& f : report.files) std::fprintf(stderr, "wrote %s\n", f.c_str());
