@@ -293,8 +293,7 @@ void restore_checkpoint(World& world, const Checkpoint& ck, const std::string& n
   }
   if (!ck.method_state.empty()) {
     throw CheckpointError(name + ": holds " + std::to_string(ck.method_state.size()) +
-                          " numbers of integrator state, but method '" +
-                          std::string("paper") + "' keeps none");
+                          " numbers of integrator state, but the world's method keeps none");
   }
   for (int i = 0; i < ck.moving; ++i) {
     if (!ck.p.col(i).allFinite() || !ck.v.col(i).allFinite() || !ck.m.col(i).allFinite()) {

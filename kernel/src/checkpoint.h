@@ -51,7 +51,10 @@ struct Checkpoint {
   std::int32_t total = 0;        // all particles
   std::uint64_t rebuilt_hash = 0;   // of what the world text rebuilds: p0, d, static p
   Eigen::Matrix3Xd p, v, m;         // moving columns (3 x moving)
-  std::vector<double> method_state; // the integrator's own state; empty for `paper`
+  // The integrator's own state; empty for `paper`. A method that carries
+  // state from step to step fills it in capture_checkpoint and takes it back
+  // in restore_checkpoint (the world text already selects the method).
+  std::vector<double> method_state;
   std::string outputs;              // the program's output state (its own encoding)
 };
 
