@@ -160,6 +160,24 @@ TEST(Limits, HugeArrayIsReadAndRefused) {
   EXPECT_LT(peak_rss_mb(), 512);
 }
 
+TEST(Limits, AHundredThousandMistakesGiveAHundredMessages) {
+  // Every line an unknown key: the first 100 are reported, the rest counted.
+  std::string text;
+  for (int k = 0; k < 100'000; ++k) text += "k" + std::to_string(k) + " = 1\n";
+  PluginRegistry registry = registry_for_tests();
+  try {
+    read_world_text(text, "many.toml", registry);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.messages().size(), ErrorList::kMaxShown);
+    EXPECT_EQ(e.messages()[0].rfind("many.toml:1:1: unknown key 'k0' in the world file", 0), 0u);
+    // toml++ keeps keys sorted: the 100th reported is not line 100's.
+    EXPECT_EQ(e.messages()[99].rfind("many.toml:", 0), 0u) << e.messages()[99];
+    EXPECT_NE(e.messages()[99].find("(and 99900 more errors after this one)"), std::string::npos)
+        << e.messages()[99];
+  }
+}
+
 TEST(Limits, SmallerLimitsAreKept) {
   // What the fuzz target relies on: the limits a definition was read under
   // also bound build_world.
