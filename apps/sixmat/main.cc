@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "bench.h"
 #include "cli.h"
 
 namespace {
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     if (command == "check") return check_command(args);
     if (command == "plugins") return plugins_command(args);
     if (command == "render") return render_command(args);
+    if (command == "bench") return bench_command(args);
     std::fprintf(stderr, "sixmat: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return kBadInput;
   } catch (const UsageError& e) {

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "interrupt.h"
+#include "method_choice.h"
 #include "run_outputs.h"
 #include "run_summary.h"
 #include "step.h"
@@ -115,9 +116,24 @@ int run_command(const std::vector<std::string>& argv) {
     return kRuntimeFailure;
   }
   World& world = *lw.world;
+  const std::int64_t steps = steps_opt.value_or(lw.definition.simulation.steps);
+  if (lw.definition.simulation.method == "auto") {
+    // Measured on fresh copies of the world before the run (method_choice.h).
+    try {
+      const MethodChoice choice = choose_method(lw.definition, lw.definition.simulation.tolerance, steps);
+      world.settings.method = choice.method;
+      world.settings.substeps = choice.substeps;
+      if (!quiet) std::fprintf(stderr, "%s\n", choice.report.c_str());
+    } catch (const InputError& e) {
+      print_input_error(e);
+      return kBadInput;
+    } catch (const SimulationError& e) {
+      std::fprintf(stderr, "sixmat: runtime failure: method auto: %s\n", e.what());
+      return kRuntimeFailure;
+    }
+  }
   const int threads = static_cast<int>(threads_opt.value_or(lw.definition.simulation.threads));
   world.set_threads(threads);
-  const std::int64_t steps = steps_opt.value_or(lw.definition.simulation.steps);
   const std::int64_t every = lw.definition.output.every;
   const auto start_centroids = entity_centroids(world);
   Progress progress(!quiet && ::isatty(STDERR_FILENO), steps);

@@ -36,12 +36,19 @@ std::string run_summary(const World& world, const std::string& world_file,
            world_file.c_str(), static_cast<long long>(steps), steps * world.settings.time_step, seconds,
            rate, rate * world.moving(), threads, threads == 1 ? "" : "s");
   const double n = world.size();
-  const double pairs = world.profile.steps > 0
-                           ? static_cast<double>(world.profile.pair_evaluations) / world.profile.steps
-                           : 0.0;
-  s += fmt("computed: %d moving particles of N = %d (%.2f%%); %.0f pairs evaluated per step "
-           "against N^2 = %.4g (%.4f%%)\n",
-           world.moving(), world.size(), 100.0 * world.moving() / n, pairs, n * n, 100.0 * pairs / (n * n));
+  const Profile& pr = world.profile;
+  const double evals = pr.evaluations > 0 ? static_cast<double>(pr.evaluations) : 1.0;
+  const double per_step = pr.steps > 0 ? pr.evaluations / static_cast<double>(pr.steps) : 0.0;
+  const double bond_pairs = static_cast<double>(world.bonds.entries());
+  const double contact_pairs = pr.evaluations > 0 ? pr.contact_evaluations / evals : 0.0;
+  const double pairs = bond_pairs + contact_pairs;
+  s += fmt("method: %s (h = %g; %.3g evaluations of R, B and C per step)\n",
+           describe_method(world.settings.method, world.settings.substeps).c_str(),
+           world.settings.time_step / world.settings.substeps, per_step);
+  s += fmt("computed: %d moving particles of N = %d (%.2f%%); per evaluation %.0f bond pairs + %.0f contact "
+           "candidates = %.0f pairs against N^2 = %.4g (%.4f%%)\n",
+           world.moving(), world.size(), 100.0 * world.moving() / n, bond_pairs, contact_pairs, pairs, n * n,
+           100.0 * pairs / (n * n));
   const Terrain* road = progress_terrain(world);
   const std::vector<Eigen::Vector3d> end = entity_centroids(world);
   s += fmt("%-16s %-10s %-34s %9s  %s\n", "entity", "plugin", "displacement (x, y, z)", "|d|",

@@ -18,7 +18,9 @@ inline const char* phase_name(Phase ph) {
 struct Profile {
   std::array<double, static_cast<int>(Phase::kCount)> seconds{};  // accumulated wall time
   std::int64_t steps = 0;
-  std::int64_t pair_evaluations = 0;  // bond entries + contact candidates, summed over steps
+  std::int64_t pair_evaluations = 0;  // bond entries + contact candidates, summed over evaluations
+  std::int64_t contact_evaluations = 0;  // contact candidates alone, summed over evaluations
+  std::int64_t evaluations = 0;       // evaluations of R, B and C (1 per step for the paper method)
 
   void add(Phase ph, double s) { seconds[static_cast<int>(ph)] += s; }
   double total() const {

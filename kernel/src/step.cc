@@ -1,5 +1,8 @@
 #include "step.h"
 
+#include "divergence.h"
+#include "integrator.h"
+
 #include <cmath>
 #include <string>
 #include <vector>
@@ -132,6 +135,17 @@ bool integrate_rows(State& st, double t, int begin, int end) {
 }  // namespace
 
 void step(World& world) {
+  // The other methods (integrator.h); substep with k = 1 is the paper's step.
+  if (world.settings.method != Method::Paper &&
+      !(world.settings.method == Method::Substep && world.settings.substeps == 1)) {
+    advance_one_T(world);
+    return;
+  }
+  paper_step(world);
+  if (world.step_count % kStretchCheckEvery == 0) check_runaway_stretch(world);
+}
+
+void paper_step(World& world) {
   State& st = world.state;
   const bool timed = timed_step(world);
   {
@@ -144,8 +158,8 @@ void step(World& world) {
     bool finite = integrate_rows(st, world.settings.time_step, 0, st.moving);
     if (!finite) {
       for (int i = 0; i < st.moving; ++i) {
-        if (!st.v_next.col(i).allFinite()) fail_non_finite(world, i, "velocity");
-        if (!st.p_next.col(i).allFinite()) fail_non_finite(world, i, "position");
+        if (!st.v_next.col(i).allFinite()) fail_diverged(world, i, "velocity is not finite");
+        if (!st.p_next.col(i).allFinite()) fail_diverged(world, i, "position is not finite");
       }
     }
   }
@@ -156,8 +170,10 @@ void step(World& world) {
   st.commit();
   ++world.step_count;
   ++world.profile.steps;
+  ++world.profile.evaluations;
   world.profile.pair_evaluations +=
       static_cast<std::int64_t>(world.bonds.entries() + world.contacts.entries());
+  world.profile.contact_evaluations += static_cast<std::int64_t>(world.contacts.entries());
 }
 
 void run(World& world, std::int64_t count) {

@@ -19,9 +19,14 @@ void evaluate_forces(World& world);
 /// m_next = M(p, m) from the start-of-step state.
 void evaluate_memory(World& world);
 
-/// One step: v' = ((d v + B) + C) + R, p' = p + t v', m' = M(p, m).
-/// Throws SimulationError naming entity, particle and step on a non-finite result.
+/// One step of the world's method (one T; integrator.h for the methods
+/// other than the paper's), then the runaway-stretch check (divergence.h).
+/// Throws SimulationError naming entity, particle, step and likely cause on
+/// a non-finite result or a runaway bond.
 void step(World& world);
+
+/// The paper's step: v' = ((d v + B) + C) + R, p' = p + t v', m' = M(p, m).
+void paper_step(World& world);
 
 /// `count` steps.
 void run(World& world, std::int64_t count);

@@ -11,6 +11,7 @@
 #include "bonds.h"
 #include "collision_rules.h"
 #include "contacts.h"
+#include "method.h"
 #include "profile.h"
 #include "state.h"
 #include "terrain_grid.h"
@@ -23,7 +24,11 @@ struct WorldSettings {
   int threads = 1;              // 0 = every core
   double skin = 0.5;            // Verlet skin of the contact candidate lists
   bool collide_entities = true; // collisions between particles of different entities
+  Method method = Method::Paper; // integration method (method.h, integrator.h)
+  int substeps = 1;             // integration steps per T: h = T / substeps
 };
+
+struct MethodScratch;  // integrator.cc's buffers and solver (no state: results never depend on it)
 
 /// A runtime failure that names where it happened (exit status 1).
 class SimulationError : public std::runtime_error {
@@ -42,6 +47,7 @@ class World {
   WorldSettings settings;
   Profile profile;
   std::int64_t step_count = 0;  // steps taken
+  std::shared_ptr<MethodScratch> method_scratch;  // made on first use by integrator.cc
 
   explicit World(const WorldSettings& s) : settings(s), pool_(std::make_unique<ThreadPool>(s.threads)) {}
   World(const World&) = delete;

@@ -16,7 +16,15 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-const char* const kMethods[] = {"paper"};
+const char* const kMethods[] = {"paper", "substep", "verlet", "rk4", "implicit", "auto"};
+const char* const kMethodList = "paper, substep, verlet, rk4, implicit, auto";
+
+std::string num_text(double x) {
+  std::ostringstream os;
+  os.precision(15);
+  os << x;
+  return os.str();
+}
 
 bool is_entity_name(const std::string& s) {
   if (s.empty() || s.size() > 128) return false;
@@ -26,8 +34,69 @@ bool is_entity_name(const std::string& s) {
   return true;
 }
 
+// method, substeps, step and tolerance (docs/world_format.md [simulation];
+// docs/methods.md). h = T / substeps; `step` is the same thing written as h.
+void read_method(TomlReader& in, const toml::table& t, SimulationDef& sim) {
+  const toml::node* method_node = t.get("method");
+  if (method_node) {
+    if (auto s = in.string(*method_node, "method")) {
+      bool known = false;
+      for (const char* m : kMethods) known = known || *s == m;
+      if (!known) {
+        in.errors().add(in.place(*method_node), "unknown method \"" + *s + "\" (known: " + kMethodList + ")");
+      }
+      sim.method = *s;
+    }
+  }
+  const bool substepping = sim.method != "paper" && sim.method != "auto";
+  const toml::node* k_node = t.get("substeps");
+  if (k_node) {
+    if (auto x = in.integer(*k_node, "substeps", 1, 1'000'000)) {
+      sim.substeps = static_cast<int>(*x);
+      if (!substepping && *x != 1) {
+        in.errors().add(in.place(*k_node), "'substeps' = " + std::to_string(*x) + " needs method = \"substep\", "
+                        "\"verlet\", \"rk4\" or \"implicit\" (method \"" + sim.method + "\" takes one step per time_step)");
+      }
+    }
+  }
+  if (auto n = t.get("step")) {
+    if (auto h = in.positive(*n, "step", kInf)) {
+      const double ratio = sim.time_step / *h, k = std::round(ratio);
+      if (!substepping) {
+        in.errors().add(in.place(*n), "'step' needs method = \"substep\", \"verlet\", \"rk4\" or \"implicit\" "
+                        "(method \"" + sim.method + "\" steps by time_step itself)");
+      } else if (ratio < 1.0 - 1e-9) {
+        in.errors().add(in.place(*n), "'step' = " + num_text(*h) + " is longer than time_step = " +
+                        num_text(sim.time_step) + ": runs take steps h <= T (h > T: sixmat bench stability)");
+      } else if (std::abs(ratio - k) > 1e-9 * k || k > 1e6) {
+        in.errors().add(in.place(*n), "'step' = " + num_text(*h) + " does not divide time_step = " +
+                        num_text(sim.time_step) + " into whole substeps (time_step / step = " +
+                        num_text(ratio) + ")");
+      } else if (k_node && sim.substeps != static_cast<int>(k)) {
+        in.errors().add(in.place(*n), "'step' = " + num_text(*h) + " means " +
+                        std::to_string(static_cast<long long>(k)) + " substeps but 'substeps' = " +
+                        std::to_string(sim.substeps) + ": give one of them");
+      } else {
+        sim.substeps = static_cast<int>(k);
+      }
+    }
+  }
+  const toml::node* tol_node = t.get("tolerance");
+  if (tol_node) {
+    if (auto x = in.positive(*tol_node, "tolerance", 1e6)) sim.tolerance = *x;
+    if (sim.method != "auto") {
+      in.errors().add(in.place(*tol_node), "'tolerance' is read by method = \"auto\" only (method is \"" +
+                      sim.method + "\")");
+    }
+  } else if (sim.method == "auto" && method_node) {
+    in.errors().add(in.place(*method_node), "method = \"auto\" needs a 'tolerance' (the largest particle "
+                    "deviation allowed against a converged reference, in length units)");
+  }
+}
+
 void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
-  in.reject_unknown(t, {"time_step", "steps", "method", "threads", "skin", "collide_entities"},
+  in.reject_unknown(t, {"time_step", "steps", "method", "substeps", "step", "tolerance", "threads", "skin",
+                        "collide_entities"},
                     "[simulation]");
   if (auto n = t.get("time_step")) {
     if (auto x = in.positive(*n, "time_step", kInf)) sim.time_step = *x;
@@ -35,14 +104,7 @@ void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
   if (auto n = t.get("steps")) {
     if (auto x = in.integer(*n, "steps", 0, kMaxSteps)) sim.steps = *x;
   }
-  if (auto n = t.get("method")) {
-    if (auto s = in.string(*n, "method")) {
-      bool known = false;
-      for (const char* m : kMethods) known = known || *s == m;
-      if (!known) in.errors().add(in.place(*n), "unknown method \"" + *s + "\" (known: paper)");
-      sim.method = *s;
-    }
-  }
+  read_method(in, t, sim);
   if (auto n = t.get("threads")) {
     if (auto x = in.integer(*n, "threads", 0, 1024)) sim.threads = static_cast<int>(*x);
   }
@@ -368,6 +430,9 @@ std::unique_ptr<World> build_world(const WorldDefinition& def) {
   s.threads = def.simulation.threads;
   s.skin = def.simulation.skin;
   s.collide_entities = def.simulation.collide_entities;
+  // "auto" is resolved by the application (it measures); until then the paper's step.
+  s.method = parse_method(def.simulation.method).value_or(Method::Paper);
+  s.substeps = def.simulation.substeps;
   try {
     return builder.build(s);
   } catch (const std::invalid_argument& e) {

@@ -24,7 +24,9 @@ inline constexpr long long kMaxMovingParticles = 20'000'000;
 struct SimulationDef {
   double time_step = 0.01;
   long long steps = 1000;
-  std::string method = "paper";
+  std::string method = "paper";  // method.h's names, or "auto"
+  int substeps = 1;               // h = time_step / substeps
+  double tolerance = 0.0;         // for method = "auto" (> 0 there)
   int threads = 0;
   double skin = 0.5;
   bool collide_entities = true;

@@ -77,7 +77,17 @@ set(SIXMAT_BAD_FILES
   "bad_unknown_plugin_key|5:1|unknown key 'musle'"
   "bad_type_plugin_integer|5:14|'half_cycle' must be an integer, not a float"
   "bad_plugin_param_out_of_range|5:11|'damping' = 1.5 is out of range"
-  "bad_terrain_flat_key_on_rough_road|11:8|'size': size applies only to shape")
+  "bad_terrain_flat_key_on_rough_road|11:8|'size': size applies only to shape"
+  # [simulation] method keys (issue 7; tests/methods/methods_settings_test.cc)
+  "bad_substeps_with_paper|4:12|'substeps' = 4 needs method"
+  "bad_substeps_zero|4:12|'substeps' = 0 is out of range"
+  "bad_step_not_dividing|4:8|does not divide time_step"
+  "bad_step_longer_than_time_step|4:8|is longer than time_step"
+  "bad_step_and_substeps_disagree|5:8|means 4 substeps but 'substeps' = 2"
+  "bad_step_with_paper|3:8|'step' needs method"
+  "bad_auto_without_tolerance|3:10|needs a 'tolerance'"
+  "bad_tolerance_without_auto|4:13|'tolerance' is read by method"
+  "bad_tolerance_negative|4:13|'tolerance' must be positive")
 foreach(entry IN LISTS SIXMAT_BAD_FILES)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 stem)
@@ -142,6 +152,25 @@ add_test(NAME app.state.threads_agree COMMAND ${CMAKE_COMMAND} -E compare_files
   ${SIXMAT_APP_OUT}/state.csv ${SIXMAT_APP_OUT}/state_t2.csv)
 set_tests_properties(app.state.csv app.state.initial app.state.threads_agree PROPERTIES
   FIXTURES_REQUIRED app_state)
+
+# --- divergence and the stability prediction (issue 7) -------------------------
+# Roller at t = 0.029, above its predicted limit 0.0270: `check` warns (exit
+# 0), `run` stops at the first divergence with exit 1, naming step, entity,
+# particle and cause, and the frames written before it stay whole.
+sixmat_app_test(check.warns_stability_limit
+  CONTAINS "sixmat: warning: " "t = 0.029 is above the predicted stability limit 0.0270 of the paper scheme"
+  RUN check ${SIXMAT_DATA}/diverging_roller.toml)
+sixmat_app_test(check.reports_stability
+  CONTAINS "stability: t = 0.01 is below the predicted stability limit 0.0951 of the paper scheme"
+  RUN check ${SIXMAT_GOOD_WORLD})
+sixmat_app_test(run.divergence CODE 1
+  MATCH "sixmat: runtime failure: step [0-9]+: entity 'roller' \\(plugin roller\\) particle [0-9]+ "
+  CONTAINS "likely cause: t = 0.029 is above the predicted stability limit 0.0270"
+  RUN run ${SIXMAT_DATA}/diverging_roller.toml --out ${SIXMAT_APP_OUT}/diverging)
+sixmat_app_test(bench.help CONTAINS "usage: sixmat bench accuracy" RUN bench --help)
+sixmat_app_test(bench.accuracy_help CONTAINS "usage: sixmat bench accuracy WORLD.toml" RUN bench accuracy --help)
+sixmat_app_test(bench.stability_help CONTAINS "usage: sixmat bench stability WORLD.toml" RUN bench stability --help)
+sixmat_app_test(usage.bench_unknown CODE 2 CONTAINS "unknown bench 'speed'" RUN bench speed)
 
 # --- plugins, help, command-line mistakes --------------------------------------------
 sixmat_app_test(plugins.lists_three

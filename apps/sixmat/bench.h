@@ -1,0 +1,19 @@
+// `sixmat bench accuracy|stability WORLD`: the speed-against-accuracy chart
+// and the stability sweeps of issue 7 (docs/methods.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cli.h"
+
+namespace sixmat::cli {
+
+int bench_command(const std::vector<std::string>& args);
+int bench_accuracy(const std::vector<std::string>& args);
+int bench_stability(const std::vector<std::string>& args);
+
+/// "<out>/<prefix>.csv" written atomically; prints "wrote ...".
+void write_bench_csv(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace sixmat::cli

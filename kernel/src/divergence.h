@@ -1,0 +1,35 @@
+// Divergence detection of every run (issue 7, point 5): the first non-finite
+// position or velocity, or a runaway bond, stops the run with a message naming
+// step, entity, particle and the likely cause (stability.h's prediction).
+#pragma once
+
+#include <string>
+
+#include "world.h"
+
+namespace sixmat {
+
+/// A bond longer than this many times (rest length + 1) has run away: no
+/// scene of the model stretches that far (model.md 7: below 0.3 for
+/// Inchworm, about 1.6 for Roller on Rough Road), while an unstable mode
+/// grows by a factor 1.2 to 2 per step and gets there within a few dozen.
+inline constexpr double kRunawayStretch = 10.0;
+/// Runaway stretch is checked every this many steps of the paper method (a
+/// pass over the bonds costs about a tenth of a step); every T-step of the others.
+inline constexpr std::int64_t kStretchCheckEvery = 8;
+
+/// Throws SimulationError: "step N: <entity and particle>: <what>; likely cause: ...".
+[[noreturn]] void fail_diverged(World& world, int particle, const std::string& what);
+
+/// The likely cause of a divergence, from the stability prediction of the
+/// world's method and step.
+std::string divergence_cause(World& world);
+
+/// Throws SimulationError naming the lowest particle of a bond longer than
+/// kRunawayStretch (L + 1) in the current positions.
+void check_runaway_stretch(World& world);
+
+/// max over the bond pairs of | |p_j - p_i| - rest length | in the current positions.
+double largest_bond_stretch(const World& world);
+
+}  // namespace sixmat

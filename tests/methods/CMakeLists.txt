@@ -1,0 +1,17 @@
+# The integration methods, their stability and divergence detection (issue 7;
+# docs/methods.md): on the shipped worlds through the plugins, and on a
+# two-particle bond with an analytic solution.
+sixmat_add_test(methods_test
+  SOURCES
+    methods_substep_test.cc
+    methods_order_test.cc
+    methods_stability_test.cc
+    methods_divergence_test.cc
+    methods_settings_test.cc
+    methods_auto_test.cc)
+target_include_directories(methods_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+foreach(plugin terrain inchworm roller)
+  if(TARGET sixmat_${plugin})
+    add_dependencies(methods_test sixmat_${plugin})
+  endif()
+endforeach()

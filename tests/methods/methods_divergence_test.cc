@@ -1,0 +1,52 @@
+// Divergence detection (issue 7, point 5): the message names the step, the
+// entity that diverged and a particle of it, and the likely cause.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "divergence.h"
+#include "methods_scenes.h"
+
+namespace sixmat::testing {
+namespace {
+
+// menagerie: a Roller and two Inchworms. At t = 0.029 the Roller is beyond
+// its limit (0.027) and the Inchworms are not (0.095): the Roller diverges.
+TEST(MethodsDivergence, MessageNamesTheDivergingEntityAndOneOfItsParticles) {
+  auto w = shipped_world("menagerie.toml", 0.029);
+  std::string message;
+  ASSERT_FALSE(runs_stably(*w, 1000, &message));
+  int roller = -1;
+  for (int e = 0; e < static_cast<int>(w->layout.entities.size()); ++e) {
+    if (w->layout.entities[e].plugin == "roller") roller = e;
+  }
+  ASSERT_GE(roller, 0);
+  const EntitySlot& slot = w->layout.entities[roller];
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(message, m, std::regex("^step ([0-9]+): entity '([^']+)' \\(plugin roller\\) "
+                                                       "particle ([0-9]+) \\(global ([0-9]+)\\)")))
+      << message;
+  EXPECT_EQ(m[2].str(), slot.name);
+  const int local = std::stoi(m[3].str()), global = std::stoi(m[4].str());
+  EXPECT_LT(local, slot.block.count);
+  EXPECT_EQ(global, slot.block.first + local);
+  EXPECT_EQ(std::stoll(m[1].str()), w->step_count + 1);
+  EXPECT_NE(message.find("likely cause: t = 0.029 is above the predicted stability limit"), std::string::npos)
+      << message;
+}
+
+// A runaway bond (finite, but far beyond any stretch of the model) stops the
+// run too, naming the particle of the bond and its partner.
+TEST(MethodsDivergence, RunawayStretchIsReported) {
+  auto w = shipped_world("inchworm_flat.toml");
+  run(*w, 5);
+  w->state.p(1, 30) += 1000.0;  // particle 30 of the worm thrown far away
+  std::string message;
+  ASSERT_FALSE(runs_stably(*w, kStretchCheckEvery, &message));
+  EXPECT_NE(message.find("entity 'worm' (plugin inchworm) particle"), std::string::npos) << message;
+  EXPECT_NE(message.find("runaway stretch"), std::string::npos) << message;
+  EXPECT_NE(message.find("below the predicted stability limit"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace sixmat::testing
