@@ -23,7 +23,7 @@ const char* kAccuracyHelp =
     "  max deviation  max over particles and sampled steps of |p - p_ref|\n"
     "  behaviour      max over entities of the relative error of the\n"
     "                 centroid's displacement over the horizon\n"
-    "and the cost: wall time per T-step (fastest of up to 3 runs, one thread)\n"
+    "and the cost: CPU time per T-step (one thread; fastest of up to 3 runs)\n"
     "and counted operations per T-step. The horizon is cut to half the\n"
     "scene's chaos horizon when that is shorter (model.md section 7).\n"
     "Writes NAME.csv, NAME.png (cost against max deviation, log-log, Pareto\n"
@@ -55,7 +55,7 @@ void write_chart(const std::vector<Row>& rows, double uncertainty, bool behaviou
                  const std::filesystem::path& file) {
   viz::LinePlot plot;
   plot.title = title;
-  plot.x_label = "cost: wall time per T-step (microseconds, one thread)";
+  plot.x_label = "cost: CPU time per T-step (microseconds, one thread)";
   plot.y_label = behaviour ? "behaviour error (relative, centroid displacement)" : "max particle deviation";
   plot.log_x = plot.log_y = true;
   plot.highlight_name = "Pareto front";
@@ -115,7 +115,7 @@ int bench_accuracy(const std::vector<std::string>& argv) {
                    static_cast<long long>(chaos), static_cast<long long>(std::max<std::int64_t>(1, chaos / 2)));
       horizon = std::max<std::int64_t>(1, chaos / 2);
     }
-    const std::int64_t every = std::max<std::int64_t>(1, horizon / 200);
+    const std::int64_t every = sample_interval(def, horizon, world_with_method(def, Method::Paper, 1)->moving());
     const MethodRun ref = run_method(def, Method::RK4, 64, horizon, every);
     const MethodRun ref_half = run_method(def, Method::RK4, 32, horizon, every);
     if (!ref.stable) {

@@ -1,7 +1,7 @@
 #include "accuracy.h"
 
 #include <algorithm>
-#include <chrono>
+#include <time.h>
 #include <cmath>
 #include <limits>
 
@@ -19,6 +19,14 @@ std::unique_ptr<World> world_with_method(const WorldDefinition& def, Method meth
 }
 
 namespace {
+
+// CPU time of this thread: the runs are single-threaded, and on a shared
+// machine wall time measures the other jobs as much as this one.
+double thread_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 std::vector<Eigen::Vector3d> centroids(const World& w) {
   std::vector<Eigen::Vector3d> out;
@@ -52,7 +60,7 @@ MethodRun run_method(const WorldDefinition& def, Method method, int substeps, st
   for (int rep = 0; rep < 3; ++rep) {
     auto w = world_with_method(def, method, substeps);
     const auto start = centroids(*w);
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = thread_seconds();
     try {
       for (std::int64_t s = 1; s <= steps; ++s) {
         step(*w);
@@ -62,7 +70,7 @@ MethodRun run_method(const WorldDefinition& def, Method method, int substeps, st
       out.stable = false;
       out.failure = e.what();
     }
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double secs = thread_seconds() - t0;
     out.steps = w->step_count;
     if (!out.stable) return out;
     out.seconds = std::min(out.seconds, secs);
@@ -98,6 +106,12 @@ double behaviour_error(const MethodRun& run, const MethodRun& reference) {
     worst = std::max(worst, (run.displacement[e] - reference.displacement[e]).norm() / std::max(d, 1e-300));
   }
   return worst;
+}
+
+std::int64_t sample_interval(const WorldDefinition&, std::int64_t steps, int moving) {
+  const double bytes_per_sample = 24.0 * std::max(1, moving);
+  const double samples = std::max(1.0, 50e6 / bytes_per_sample);
+  return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(steps / samples)));
 }
 
 std::int64_t chaos_horizon(const WorldDefinition& def, std::int64_t steps) {

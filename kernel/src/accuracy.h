@@ -24,7 +24,7 @@ struct MethodRun {
   bool stable = true;
   std::string failure;                       // the divergence message when !stable
   std::int64_t steps = 0;                    // T-steps completed
-  double seconds = 0.0;                      // wall time of the fastest repetition
+  double seconds = 0.0;                      // CPU time of the fastest repetition (one thread)
   double evaluations_per_T = 0.0;            // R, B, C evaluations
   double work_per_T = 0.0;                   // counted operations (deterministic; see work_of)
   std::vector<Eigen::Matrix3Xd> samples;     // moving positions every `every` T-steps and at the end
@@ -42,6 +42,10 @@ MethodRun run_method(const WorldDefinition& def, Method method, int substeps, st
 double max_deviation(const MethodRun& run, const MethodRun& reference);
 /// max over entities of |D - D_ref| / |D_ref|, D the centroid displacement over the run.
 double behaviour_error(const MethodRun& run, const MethodRun& reference);
+
+/// Sampling interval for comparisons over `steps` T-steps: every step while
+/// the stored samples of a run stay under about 50 MB, else coarser.
+std::int64_t sample_interval(const WorldDefinition& def, std::int64_t steps, int moving);
 
 /// First T-step at which two paper-method runs, one with one coordinate
 /// perturbed by 1e-12, differ by more than 1e-6 at some particle

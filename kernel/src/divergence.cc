@@ -31,12 +31,14 @@ void check_runaway_stretch(World& world) {
   const BondRows& bonds = world.bonds;
   const State& st = world.state;
   const int n = st.moving;
-  if (bonds.pairs() == 0) return;
+  const double factor = world.settings.runaway_stretch;
+  if (bonds.pairs() == 0 || !(factor > 0.0)) return;
   MethodScratch& s = method_scratch(world);
-  if (s.stretch_limit_sq.size() != bonds.pairs()) {
+  if (s.stretch_limit_sq.size() != bonds.pairs() || s.stretch_factor != factor) {
     s.stretch_limit_sq.resize(bonds.pairs());
+    s.stretch_factor = factor;
     for (std::size_t k = 0; k < bonds.pairs(); ++k) {
-      const double lim = kRunawayStretch * (std::sqrt(bonds.pair_rest_sq[k]) + 1.0);
+      const double lim = factor * (std::sqrt(bonds.pair_rest_sq[k]) + 1.0);
       s.stretch_limit_sq[k] = lim * lim;
     }
   }

@@ -9,10 +9,13 @@
 
 namespace sixmat {
 
-/// A bond longer than this many times (rest length + 1) has run away: no
-/// scene of the model stretches that far (model.md 7: below 0.3 for
-/// Inchworm, about 1.6 for Roller on Rough Road), while an unstable mode
-/// grows by a factor 1.2 to 2 per step and gets there within a few dozen.
+/// Default of [simulation] runaway_stretch: a bond longer than this many
+/// times (rest length + 1) has run away. The model's scenes stay far below
+/// (model.md 7: stretch under 0.3 for Inchworm, about 1.6 for Roller on
+/// Rough Road); an unstable mode grows by a factor 1.2 to 2 per step and
+/// gets there within a few dozen, or saturates beyond it (Roller at
+/// t = 0.029). Worlds built in C++ leave it off (WorldSettings: 0) unless
+/// they ask: violent test scenes (random clusters with deep overlaps) reach 50 L.
 inline constexpr double kRunawayStretch = 10.0;
 /// Runaway stretch is checked every this many steps of the paper method (a
 /// pass over the bonds costs about a tenth of a step); every T-step of the others.
@@ -26,7 +29,7 @@ inline constexpr std::int64_t kStretchCheckEvery = 8;
 std::string divergence_cause(World& world);
 
 /// Throws SimulationError naming the lowest particle of a bond longer than
-/// kRunawayStretch (L + 1) in the current positions.
+/// settings.runaway_stretch (L + 1) in the current positions (0: no check).
 void check_runaway_stretch(World& world);
 
 /// max over the bond pairs of | |p_j - p_i| - rest length | in the current positions.

@@ -34,7 +34,7 @@ MethodChoice choose_method(const WorldDefinition& def, double tolerance, std::in
   const std::int64_t chaos = chaos_horizon(def, horizon);
   if (chaos > 0) horizon = std::max<std::int64_t>(1, chaos / 2);
   best.horizon = horizon;
-  const std::int64_t every = std::max<std::int64_t>(1, horizon / 100);
+  const std::int64_t every = sample_interval(def, horizon, world_with_method(def, Method::Paper, 1)->moving());
   const MethodRun ref = run_method(def, Method::RK4, kReferenceSubsteps, horizon, every);
   const MethodRun ref_half = run_method(def, Method::RK4, kReferenceSubsteps / 2, horizon, every);
   best.reference_uncertainty = max_deviation(ref_half, ref);
@@ -44,6 +44,10 @@ MethodChoice choose_method(const WorldDefinition& def, double tolerance, std::in
                           def.file.c_str(), kReferenceSubsteps, best.reference_uncertainty,
                           static_cast<long long>(horizon), tolerance)});
   }
+  // |pick - truth| <= |pick - ref| + |ref - truth|, and the second is about
+  // the reference's uncertainty (the scenes' switches make rk4 converge at
+  // first order): a pick must be within the tolerance less that.
+  const double budget = tolerance - best.reference_uncertainty;
   bool found = false;
   double closest = std::numeric_limits<double>::infinity();
   for (const Candidate& c : kCandidates) {
@@ -52,14 +56,16 @@ MethodChoice choose_method(const WorldDefinition& def, double tolerance, std::in
       const MethodRun r = run_method(def, m, k, horizon, every);
       const double err = max_deviation(r, ref);
       closest = std::min(closest, err);
-      if (!(err <= tolerance)) continue;
-      if (!found || r.work_per_T < best.work_per_T) {
-        best.method = m;
-        best.substeps = k;
-        best.error = err;
-        best.work_per_T = r.work_per_T;
-        found = true;
+      if (found && r.work_per_T >= best.work_per_T) break;  // dearer than the pick already: stop this method
+      if (!(err <= budget)) {
+        if (found && 2.0 * r.work_per_T >= best.work_per_T) break;  // the next k costs twice as much
+        continue;
       }
+      best.method = m;
+      best.substeps = k;
+      best.error = err;
+      best.work_per_T = r.work_per_T;
+      found = true;
       break;  // larger k costs more for the same method
     }
   }
@@ -68,10 +74,10 @@ MethodChoice choose_method(const WorldDefinition& def, double tolerance, std::in
                           "(closest: %.3g); raise the tolerance",
                           def.file.c_str(), tolerance, static_cast<long long>(horizon), closest)});
   }
-  best.report = fmt("method auto: picked %s (max deviation %.3g <= tolerance %.3g against rk4 h=T/%d over "
-                    "%lld steps%s; %.4g operations per T)",
-                    describe_method(best.method, best.substeps).c_str(), best.error, tolerance,
-                    kReferenceSubsteps, static_cast<long long>(horizon),
+  best.report = fmt("method auto: picked %s (max deviation %.3g from rk4 h=T/%d, itself within %.2g, "
+                    "<= tolerance %.3g over %lld steps%s; %.4g operations per T)",
+                    describe_method(best.method, best.substeps).c_str(), best.error, kReferenceSubsteps,
+                    best.reference_uncertainty, tolerance, static_cast<long long>(horizon),
                     chaos > 0 ? ", half the chaos horizon" : "", best.work_per_T);
   return best;
 }

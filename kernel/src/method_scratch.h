@@ -18,6 +18,7 @@ struct MethodScratch {
   Eigen::Matrix3Xd f, f_sum, v_sum;   // (3 x moving) rates and RK4 accumulators
   std::unique_ptr<ImplicitEulerSolver> implicit;
   std::vector<double> stretch_limit_sq;  // (pairs) runaway length^2 of each bond pair
+  double stretch_factor = 0.0;           // the settings.runaway_stretch it was made for
 };
 
 /// The world's scratch, made on first use and sized for its moving particles.

@@ -26,6 +26,7 @@ struct WorldSettings {
   bool collide_entities = true; // collisions between particles of different entities
   Method method = Method::Paper; // integration method (method.h, integrator.h)
   int substeps = 1;             // integration steps per T: h = T / substeps
+  double runaway_stretch = 0.0; // a bond beyond this (L + 1) stops the run (divergence.h); 0 = no check
 };
 
 struct MethodScratch;  // integrator.cc's buffers and solver (no state: results never depend on it)

@@ -95,8 +95,8 @@ void read_method(TomlReader& in, const toml::table& t, SimulationDef& sim) {
 }
 
 void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
-  in.reject_unknown(t, {"time_step", "steps", "method", "substeps", "step", "tolerance", "threads", "skin",
-                        "collide_entities"},
+  in.reject_unknown(t, {"time_step", "steps", "method", "substeps", "step", "tolerance", "runaway_stretch",
+                        "threads", "skin", "collide_entities"},
                     "[simulation]");
   if (auto n = t.get("time_step")) {
     if (auto x = in.positive(*n, "time_step", kInf)) sim.time_step = *x;
@@ -105,6 +105,9 @@ void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
     if (auto x = in.integer(*n, "steps", 0, kMaxSteps)) sim.steps = *x;
   }
   read_method(in, t, sim);
+  if (auto n = t.get("runaway_stretch")) {
+    if (auto x = in.number(*n, "runaway_stretch", 1.0, 1e12)) sim.runaway_stretch = *x;
+  }
   if (auto n = t.get("threads")) {
     if (auto x = in.integer(*n, "threads", 0, 1024)) sim.threads = static_cast<int>(*x);
   }
@@ -433,6 +436,7 @@ std::unique_ptr<World> build_world(const WorldDefinition& def) {
   // "auto" is resolved by the application (it measures); until then the paper's step.
   s.method = parse_method(def.simulation.method).value_or(Method::Paper);
   s.substeps = def.simulation.substeps;
+  s.runaway_stretch = def.simulation.runaway_stretch;
   try {
     return builder.build(s);
   } catch (const std::invalid_argument& e) {

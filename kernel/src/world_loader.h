@@ -27,6 +27,7 @@ struct SimulationDef {
   std::string method = "paper";  // method.h's names, or "auto"
   int substeps = 1;               // h = time_step / substeps
   double tolerance = 0.0;         // for method = "auto" (> 0 there)
+  double runaway_stretch = 10.0;  // divergence.h's kRunawayStretch
   int threads = 0;
   double skin = 0.5;
   bool collide_entities = true;

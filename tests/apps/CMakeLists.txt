@@ -87,7 +87,8 @@ set(SIXMAT_BAD_FILES
   "bad_step_with_paper|3:8|'step' needs method"
   "bad_auto_without_tolerance|3:10|needs a 'tolerance'"
   "bad_tolerance_without_auto|4:13|'tolerance' is read by method"
-  "bad_tolerance_negative|4:13|'tolerance' must be positive")
+  "bad_tolerance_negative|4:13|'tolerance' must be positive"
+  "bad_runaway_stretch_below_one|3:19|'runaway_stretch' = 0.5 is out of range")
 foreach(entry IN LISTS SIXMAT_BAD_FILES)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 stem)

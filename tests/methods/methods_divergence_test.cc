@@ -30,7 +30,10 @@ TEST(MethodsDivergence, MessageNamesTheDivergingEntityAndOneOfItsParticles) {
   const int local = std::stoi(m[3].str()), global = std::stoi(m[4].str());
   EXPECT_LT(local, slot.block.count);
   EXPECT_EQ(global, slot.block.first + local);
-  EXPECT_EQ(std::stoll(m[1].str()), w->step_count + 1);
+  // The step that produced it: the one being computed (non-finite) or the
+  // one just completed (runaway bond, checked after the step).
+  const long long at = std::stoll(m[1].str());
+  EXPECT_TRUE(at == w->step_count + 1 || at == w->step_count) << at << " vs " << w->step_count;
   EXPECT_NE(message.find("likely cause: t = 0.029 is above the predicted stability limit"), std::string::npos)
       << message;
 }
@@ -40,7 +43,7 @@ TEST(MethodsDivergence, MessageNamesTheDivergingEntityAndOneOfItsParticles) {
 TEST(MethodsDivergence, RunawayStretchIsReported) {
   auto w = shipped_world("inchworm_flat.toml");
   run(*w, 5);
-  w->state.p(1, 30) += 1000.0;  // particle 30 of the worm thrown far away
+  w->state.p(1, 30) += 1e5;  // particle 30 of the worm thrown far away
   std::string message;
   ASSERT_FALSE(runs_stably(*w, kStretchCheckEvery, &message));
   EXPECT_NE(message.find("entity 'worm' (plugin inchworm) particle"), std::string::npos) << message;

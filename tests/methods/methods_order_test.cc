@@ -77,7 +77,7 @@ TEST(MethodsOrder, ImplicitEulerIsFirstOrder) {
 // The analytic solution itself, checked against a very fine RK4: guards the
 // derivation above (sign of the damping, the factor 2 of the pair).
 TEST(MethodsOrder, AnalyticSolutionMatchesAFineIntegration) {
-  EXPECT_LT(error_at_end(Method::RK4, 16), 1e-10);
+  EXPECT_LT(error_at_end(Method::RK4, 32), 1e-10);
 }
 
 }  // namespace

@@ -12,7 +12,8 @@ namespace sixmat {
 namespace {
 
 WorldDefinition read_data(const std::string& name) {
-  PluginRegistry registry({std::filesystem::path(SIXMAT_BUILD_PLUGIN_DIR)});
+  // The definition points into the registry: it must outlive every use.
+  static PluginRegistry registry({std::filesystem::path(SIXMAT_BUILD_PLUGIN_DIR)});
   return read_world_file(std::string(SIXMAT_TEST_DATA_DIR) + "/" + name, registry);
 }
 
@@ -55,6 +56,9 @@ TEST(MethodSettings, ToleranceWithoutAuto) {
 }
 TEST(MethodSettings, NegativeTolerance) {
   expect_error("bad_tolerance_negative.toml", "4:13", {"'tolerance' must be positive"});
+}
+TEST(MethodSettings, RunawayStretchBelowOne) {
+  expect_error("bad_runaway_stretch_below_one.toml", "3:19", {"'runaway_stretch' = 0.5 is out of range"});
 }
 TEST(MethodSettings, StepIsReadAsSubsteps) {
   const WorldDefinition def = read_data("good_methods_rk4_step.toml");

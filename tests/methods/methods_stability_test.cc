@@ -7,6 +7,7 @@
 
 #include "methods_scenes.h"
 #include "stability.h"
+#include "stability_sweep.h"
 
 namespace sixmat::testing {
 namespace {
@@ -34,37 +35,37 @@ TEST(MethodsStability, PowerIterationFindsLambdaMax) {
   }
 }
 
-// Largest t at which `steps` paper steps run without a detected divergence,
-// by bisection between a stable lo and an unstable hi, to 0.5%.
-double measured_time_step_limit(const char* world, double lo, double hi, int steps) {
-  while (hi - lo > 0.005 * lo) {
-    const double mid = 0.5 * (lo + hi);
-    auto w = shipped_world(world, mid);
-    (runs_stably(*w, steps) ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+WorldDefinition definition(const char* world) {
+  static PluginRegistry registry({std::filesystem::path(SIXMAT_BUILD_PLUGIN_DIR)});
+  return read_world_file(std::filesystem::path(SIXMAT_SOURCE_DIR) / "worlds" / world, registry);
 }
 
+// Measured as `sixmat bench stability` measures: bisection to 0.5% over
+// trials of 400 steps, unstable = divergence detected or stretch beyond 3.
 TEST(MethodsStability, PredictedPaperLimitsAreWithinFivePercentOfMeasured) {
-  struct Case {
-    const char* world;
-    double lo, hi;  // brackets
-  };
-  for (Case c : {Case{"inchworm_flat.toml", 0.06, 0.13}, Case{"roller_flat.toml", 0.018, 0.036}}) {
-    SCOPED_TRACE(c.world);
-    auto w = shipped_world(c.world);
+  for (const char* world : {"inchworm_flat.toml", "roller_flat.toml"}) {
+    SCOPED_TRACE(world);
+    auto w = shipped_world(world);
     const double predicted = paper_time_step_limit(predict_stability(*w));
-    const double measured = measured_time_step_limit(c.world, c.lo, c.hi, 400);
+    std::vector<StabilityTrial> trials;
+    const double measured = measure_time_step_limit(definition(world), 0.9 * predicted, 400, kUnstableStretch, trials);
     EXPECT_NEAR(measured / predicted, 1.0, 0.05) << "measured " << measured << ", predicted " << predicted;
   }
 }
 
+// Over 400 steps: the horizon of the measured limit, and before the Roller,
+// faster per step at larger t, reaches the road's edge (model.md 7: no
+// "no blow-up" claims after it has left the road).
 TEST(MethodsStability, RollerPaperSchemeIsStableAt0026AndDivergesAt0029) {
   auto stable = shipped_world("roller_flat.toml", 0.026);
   std::string message;
-  EXPECT_TRUE(runs_stably(*stable, 1000, &message)) << message;
+  EXPECT_TRUE(runs_stably(*stable, 400, &message)) << message;
+  // ... and not a bounded, saturated instability either.
+  const StabilityTrial t = time_step_trial(definition("roller_flat.toml"), 0.026, 400, kUnstableStretch);
+  EXPECT_TRUE(t.stable) << "max stretch " << t.max_stretch;
+  EXPECT_LT(t.max_stretch, 1.0);
   auto unstable = shipped_world("roller_flat.toml", 0.029);
-  ASSERT_FALSE(runs_stably(*unstable, 1000, &message));
+  ASSERT_FALSE(runs_stably(*unstable, 400, &message));
   EXPECT_NE(message.find("entity 'roller'"), std::string::npos) << message;
   EXPECT_NE(message.find("t = 0.029 is above the predicted stability limit 0.0270"), std::string::npos)
       << message;
