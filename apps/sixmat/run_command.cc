@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "interrupt.h"
+#include "method_choice.h"
 #include "run_outputs.h"
 #include "run_summary.h"
 #include "run_world.h"
@@ -132,6 +133,23 @@ int run_world(LoadedWorld& lw, const RunPlan& plan, const ResumePoint* resume) {
   // checkpoint); in another --out folder it starts fresh ones.
   const bool continue_files = resume && same_folder(out_dir, resume->outputs.out_dir);
   bool initial_frame = !continue_files;
+  if (lw.definition.simulation.method == "auto") {
+    // Measured on fresh copies of the world before the run (method_choice.h),
+    // over the run's steps from step 0, so a resumed run picks the same.
+    try {
+      const MethodChoice choice =
+          choose_method(lw.definition, lw.definition.simulation.tolerance, plan.target_step);
+      world.settings.method = choice.method;
+      world.settings.substeps = choice.substeps;
+      if (!quiet) std::fprintf(stderr, "%s\n", choice.report.c_str());
+    } catch (const InputError& e) {
+      print_input_error(e);
+      return kBadInput;
+    } catch (const SimulationError& e) {
+      std::fprintf(stderr, "sixmat: runtime failure: method auto: %s\n", e.what());
+      return kRuntimeFailure;
+    }
+  }
   try {
     const OutputDef& out = lw.definition.output;
     std::error_code ec;

@@ -1,0 +1,175 @@
+// `sixmat bench stability WORLD`: the largest stable step by bisection, two
+// sweeps kept apart (issue 7, point 4; model.md section 6):
+//   (i)  the paper scheme over its model step t (changing t changes the model);
+//   (ii) each method over its integration step h with T fixed at the world's t,
+//        h = j T / 64, M applied once per elapsed T.
+// Unstable: a divergence detected by the kernel (non-finite value or runaway bond).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "accuracy.h"
+#include "bench.h"
+#include "divergence.h"
+#include "integrator.h"
+#include "plot.h"
+#include "stability.h"
+#include "stability_sweep.h"
+#include "step.h"
+#include "world_session.h"
+
+namespace sixmat::cli {
+
+namespace {
+
+const char* kStabilityHelp =
+    "usage: sixmat bench stability WORLD.toml [options]\n"
+    "\n"
+    "(i)  the paper scheme over its model step t: bisection between the\n"
+    "     world's t and a diverging t, to 0.5%;\n"
+    "(ii) substep, verlet, rk4 and implicit over their integration step h on\n"
+    "     the ODE with T = the world's t (model.md section 6): h = j T/64,\n"
+    "     doubled or halved from h = T to a bracket, then bisected over j;\n"
+    "     implicit Euler is tried up to h = 16 T.\n"
+    "A trial runs N T-steps; it is unstable when the run diverges (a\n"
+    "non-finite value, a runaway bond) or a bond's stretch exceeds S: past\n"
+    "the linear limit a mode can also saturate, large but bounded.\n"
+    "Prints measured and predicted limits; writes NAME.csv, NAME_t.png and NAME_h.png.\n"
+    "\n"
+    "  --steps N           T-steps per trial (default 400)\n"
+    "  --stretch S         stretch that counts as unstable (default 3; the model's\n"
+    "                      scenes stay below 0.6, Roller on Rough Road about 1.6)\n"
+    "  --out DIR           folder for the files (default: .)\n"
+    "  --name NAME         file prefix (default: stability_<world file stem>)\n"
+    "  --plugin-path DIR   look for plugins in DIR first (repeatable)\n";
+
+std::string fmt(const char* format, auto... args) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, format, args...);
+  return buf;
+}
+
+}  // namespace
+
+int bench_stability(const std::vector<std::string>& argv) {
+  Args args(argv, {"steps", "stretch", "out", "name", "plugin-path"}, {"help"});
+  if (args.flag("help")) {
+    std::fputs(kStabilityHelp, stdout);
+    return kOk;
+  }
+  if (args.positionals().size() != 1) throw UsageError{"expected one world file"};
+  const std::string file = args.positionals()[0];
+  const std::int64_t steps = args.integer("steps", 1, 1'000'000).value_or(400);
+  double stretch_limit = kUnstableStretch;
+  if (auto v = args.value("stretch")) {
+    char* end = nullptr;
+    stretch_limit = std::strtod(v->c_str(), &end);
+    if (end == v->c_str() || *end != '\0' || !(stretch_limit > 0) || !std::isfinite(stretch_limit)) {
+      throw UsageError{"--stretch must be a positive number, not '" + *v + "'"};
+    }
+  }
+  const std::filesystem::path out = args.value("out").value_or(".");
+  const std::string name =
+      args.value("name").value_or("stability_" + std::filesystem::path(file).stem().string());
+  LoadedWorld lw;
+  try {
+    lw = load_world(args, file, true);
+  } catch (const InputError& e) {
+    print_input_error(e);
+    return kBadInput;
+  }
+  const WorldDefinition& def = lw.definition;
+  const double T = def.simulation.time_step;
+  const StabilityPrediction pred = predict_stability(*lw.world);
+  std::vector<StabilityTrial> trials_t, trials_h;
+  std::string summary;
+  try {
+    const double t_pred = paper_time_step_limit(pred);
+    const double measured_t = measure_time_step_limit(def, std::isfinite(t_pred) ? 0.9 * t_pred : 2 * T, steps,
+                                                      stretch_limit, trials_t);
+    summary += fmt("(i)  paper scheme over t: largest stable t = %.4g (predicted %.4g, measured/predicted %.3f)\n",
+                   measured_t, t_pred, measured_t / t_pred);
+    for (Method m : {Method::Substep, Method::Verlet, Method::RK4, Method::Implicit}) {
+      bool bracketed = false;
+      const double good = measure_method_step_limit(def, m, steps, stretch_limit, trials_h, bracketed);
+      const double predicted = method_step_limit(pred, m, T) / T;
+      const std::string pred_text = std::isfinite(predicted) ? fmt("%.4g T", predicted) : std::string("none");
+      if (!bracketed) {
+        summary += fmt("(ii) %-8s over h: stable up to h = %g T, the largest tried (predicted limit %s)\n",
+                       method_name(m), good, pred_text.c_str());
+      } else if (std::isfinite(predicted)) {
+        summary += fmt("(ii) %-8s over h: largest stable h = %.4g T (predicted %s, measured/predicted %.3f)\n",
+                       method_name(m), good, pred_text.c_str(), good / predicted);
+      } else {
+        summary += fmt("(ii) %-8s over h: largest stable h = %.4g T (no limit predicted from the bonds: "
+                       "C and R are explicit)\n", method_name(m), good);
+      }
+    }
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "sixmat: error: %s\n", e.what());
+    return kRuntimeFailure;
+  }
+  std::string csv = "sweep,method,value,stable,max_stretch,steps_done\n";
+  for (const auto* list : {&trials_t, &trials_h}) {
+    for (const StabilityTrial& t : *list) {
+      csv += fmt("%s,%s,%.17g,%d,%.6g,%lld\n", list == &trials_t ? "t" : "h_over_T", method_name(t.method),
+                 t.value, t.stable ? 1 : 0, t.max_stretch, static_cast<long long>(t.steps_done));
+    }
+  }
+  try {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    write_bench_csv(out / (name + ".csv"), csv);
+    const std::string world_name = std::filesystem::path(file).filename().string();
+    for (const char* sweep : {"t", "h"}) {
+      viz::LinePlot plot;
+      const bool over_t = sweep[0] == 't';
+      plot.title = over_t ? fmt("Stability of the paper scheme over its model step t: %s (predicted limit %.4g)",
+                                world_name.c_str(), paper_time_step_limit(pred))
+                          : fmt("Stability over the integration step h, T = %g fixed: %s", T, world_name.c_str());
+      plot.x_label = over_t ? "model time step t" : "integration step h / T";
+      plot.y_label = fmt("largest bond stretch in %lld T-steps (stopped beyond %g)", static_cast<long long>(steps),
+                         stretch_limit);
+      plot.log_x = plot.log_y = true;
+      plot.highlight_name = "largest stable step found";
+      std::vector<Method> methods = over_t ? std::vector<Method>{Method::Paper}
+                                           : std::vector<Method>{Method::Substep, Method::Verlet, Method::RK4,
+                                                                 Method::Implicit};
+      for (Method m : methods) {
+        std::vector<const StabilityTrial*> ts;
+        for (const StabilityTrial& t : over_t ? trials_t : trials_h) {
+          if (t.method == m) ts.push_back(&t);
+        }
+        std::sort(ts.begin(), ts.end(),
+                  [](const StabilityTrial* a, const StabilityTrial* b) { return a->value < b->value; });
+        viz::Series s;
+        const double predicted = over_t ? paper_time_step_limit(pred) : method_step_limit(pred, m, T) / T;
+        s.name = std::string(over_t ? "paper scheme" : method_name(m)) +
+                 (std::isfinite(predicted) ? fmt(" (predicted limit %.3g%s)", predicted, over_t ? "" : " T") : "");
+        s.mark = viz::Mark::LineAndPoints;
+        double best = -1;
+        std::size_t best_i = 0;
+        for (const StabilityTrial* t : ts) {
+          if (t->stable && t->value > best) best = t->value, best_i = s.x.size();
+          s.x.push_back(t->value);
+          s.y.push_back(std::min(t->max_stretch, 1e4));
+        }
+        if (best > 0) s.highlighted.push_back(best_i);
+        plot.series.push_back(std::move(s));
+      }
+      const std::filesystem::path png = out / (name + "_" + sweep + ".png");
+      viz::write_line_plot(plot, png);
+      std::fprintf(stderr, "wrote %s\n", png.string().c_str());
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sixmat: error: %s\n", e.what());
+    return kRuntimeFailure;
+  }
+  std::printf("%s: lambda_max(K) = %.4g (entity '%s', d = %g), %lld T-steps per trial\n%s", file.c_str(),
+              pred.lambda_max, pred.entity >= 0 ? lw.world->layout.entities[pred.entity].name.c_str() : "-",
+              pred.damping, static_cast<long long>(steps), summary.c_str());
+  return kOk;
+}
+
+}  // namespace sixmat::cli
