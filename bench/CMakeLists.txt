@@ -14,6 +14,29 @@ foreach(plugin sixmat_terrain sixmat_inchworm sixmat_roller)
   endif()
 endforeach()
 
+# scale_bench: the crowd worlds (issue 8) through the product on 1 and 2
+# threads; Markdown summary with the targets, memory and load times.
+add_executable(scale_bench scale_bench.cc)
+target_link_libraries(scale_bench PRIVATE sixmat::kernel benchmark::benchmark)
+target_compile_definitions(scale_bench PRIVATE SIXMAT_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+foreach(plugin sixmat_terrain sixmat_inchworm sixmat_roller)
+  if(TARGET ${plugin})
+    add_dependencies(scale_bench ${plugin})
+  endif()
+endforeach()
+
+# scale_charts: the README's two log-log charts of cost per step (moving
+# particles; terrain size), PNGs through viz/plot.h (scripts/scale_charts.sh).
+if(TARGET sixmat::viz)
+  add_executable(scale_charts scale_charts.cc)
+  target_link_libraries(scale_charts PRIVATE sixmat::kernel sixmat::viz)
+  foreach(plugin sixmat_terrain sixmat_inchworm)
+    if(TARGET ${plugin})
+      add_dependencies(scale_charts ${plugin})
+    endif()
+  endforeach()
+endif()
+
 if(NOT TARGET sixmat_test_support)
   message(STATUS "bench: sixmat_test_support not built (SIXMAT_BUILD_TESTS=OFF?); skipping benchmarks")
   return()
@@ -27,3 +50,4 @@ target_link_libraries(kernel_bench PRIVATE sixmat::kernel sixmat_test_support be
 # chain_steps: exactly N steps of a scene, for callgrind (instructions per step).
 add_executable(chain_steps chain_steps.cc)
 target_link_libraries(chain_steps PRIVATE sixmat::kernel sixmat_test_support)
+

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "memory_report.h"
+
 namespace sixmat::cli {
 
 std::vector<Eigen::Vector3d> entity_centroids(const World& world) {
@@ -42,6 +44,9 @@ std::string run_summary(const World& world, const std::string& world_file,
   s += fmt("computed: %d moving particles of N = %d (%.2f%%); %.0f pairs evaluated per step "
            "against N^2 = %.4g (%.4f%%)\n",
            world.moving(), world.size(), 100.0 * world.moving() / n, pairs, n * n, 100.0 * pairs / (n * n));
+  const MemoryReport mem = memory_report(world);
+  s += fmt("memory: %.0f bytes per moving particle, %.0f bytes per static particle (%.1f MB in all)\n",
+           mem.per_moving, mem.per_static, (mem.moving_bytes + mem.static_bytes) / 1e6);
   const Terrain* road = progress_terrain(world);
   const std::vector<Eigen::Vector3d> end = entity_centroids(world);
   s += fmt("%-16s %-10s %-34s %9s  %s\n", "entity", "plugin", "displacement (x, y, z)", "|d|",

@@ -78,8 +78,12 @@ void BondRows::build_pairs() {
 }
 
 std::size_t BondRows::bytes() const {
-  return row_start.capacity() * sizeof(std::uint32_t) + col.capacity() * sizeof(std::uint32_t) +
-         rest_sq.capacity() * sizeof(double);
+  std::size_t b = (row_start.capacity() + col.capacity() + row_pairs.capacity() + pair_j.capacity() +
+                   entry_pair.capacity()) * sizeof(std::uint32_t) +
+                  (rest_sq.capacity() + pair_rest_sq.capacity() + entry_sign.capacity()) * sizeof(double) +
+                  row_contiguous.capacity() + row_simple.capacity();
+  for (const auto* v : {&px, &py, &pz, &tx, &ty, &tz}) b += v->capacity() * sizeof(double);
+  return b;
 }
 
 void gather_bond_positions(const BondRows& bonds, const State& state, int begin, int end) {

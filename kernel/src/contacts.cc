@@ -8,53 +8,18 @@ namespace sixmat {
 namespace {
 
 constexpr double kRange = 2.0;  // contact range: unit balls overlap below distance 2
+// Stale moving rows are rebuilt in chunks of this many, each with its own edit
+// list, so that the work split never depends on the thread count.
+constexpr std::size_t kChunk = 64;
 
 double sq_dist(const double* a, const double* b) {
   const double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
   return dx * dx + dy * dy + dz * dz;
 }
 
-// Cell key of a point for the moving-particle hash grid: 21 bits per axis,
-// far-away points clamped into the outermost cells (still correct, only slower).
-std::uint64_t cell_key(const double* x, double inv_h, std::int64_t offset[3]) {
-  std::uint64_t key = 0;
-  for (int a = 0; a < 3; ++a) {
-    double f = std::floor(x[a] * inv_h);
-    if (std::isnan(f)) f = 0.0;
-    const std::int64_t c = static_cast<std::int64_t>(std::clamp(f, -1048576.0, 1048575.0)) + 1048576;
-    offset[a] = c;
-    key = (key << 21) | static_cast<std::uint64_t>(c);
-  }
-  return key;
-}
-
-// Open-addressing table from cell key to a range of the particles sorted by key.
-struct CellTable {
-  std::vector<std::uint64_t> keys;
-  std::vector<std::uint32_t> begin, end;
-  std::uint64_t mask = 0;
-  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
-
-  void reset(std::size_t cells) {
-    std::size_t cap = 16;
-    while (cap < 2 * cells) cap <<= 1;
-    keys.assign(cap, kEmpty);
-    begin.assign(cap, 0);
-    end.assign(cap, 0);
-    mask = cap - 1;
-  }
-  static std::uint64_t mix(std::uint64_t k) {
-    k ^= k >> 33;
-    k *= 0xff51afd7ed558ccdULL;
-    k ^= k >> 33;
-    return k;
-  }
-  std::size_t slot(std::uint64_t key) const {
-    std::size_t s = mix(key) & mask;
-    while (keys[s] != kEmpty && keys[s] != key) s = (s + 1) & mask;
-    return s;
-  }
-};
+// True when x has moved at least sqrt(limit2) from ref, or is not finite: the
+// comparison is written so that NaN counts as moved.
+bool moved(const double* x, const double* ref, double limit2) { return !(sq_dist(x, ref) <= limit2); }
 
 }  // namespace
 
@@ -65,123 +30,142 @@ void ContactCandidates::init(const State& state, double skin) {
   moving_ref_.setZero(3, state.moving);
   terrain_rows_.assign(state.moving, {});
   moving_rows_.assign(state.moving, {});
-  stale_.assign(state.moving, 1);
+  terrain_stale_.assign(state.moving, 0);
+  moving_stale_.assign(state.moving, 0);
+  stale_list_.clear();
+  edits_.clear();
+  // A reference position is within kMovingFraction skin of its particle, so
+  // every partner of a search (radius 2 + skin) is binned within a cell of it.
+  grid_.reset(state.moving, kRange + skin * (1.0 + kMovingFraction));
+  entries_ = 0;
   terrain_rebuilds_ = moving_rebuilds_ = 0;
 }
 
 void ContactCandidates::update(const State& state, const CollisionRules& rules,
                                const TerrainGrid& grid, ThreadPool& pool) {
+  rebuild_terrain(state, rules, grid, pool);
+  if (rules.any_may_hit_moving()) rebuild_moving(state, rules, pool);
+  first_ = false;
+}
+
+void ContactCandidates::rebuild_terrain(const State& state, const CollisionRules& rules,
+                                        const TerrainGrid& grid, ThreadPool& pool) {
+  if (grid.count() == 0) return;
   const int n = state.moving;
   const double* p = state.p.data();
   const double radius = kRange + skin_;
-  const double terrain_limit = (0.9 * skin_) * (0.9 * skin_);
-  // Terrain rows: each particle on its own, since terrain does not move.
+  const double limit2 = (0.9 * skin_) * (0.9 * skin_);
+  // Each particle on its own, since terrain does not move. The scratch entry
+  // records the row's old size + 1, for the entry count below.
   pool.parallel_for(n, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
-      if (!rules.with_terrain(i) || grid.count() == 0) continue;
-      if (!first_ && !(sq_dist(p + 3 * i, terrain_ref_.col(i).data()) > terrain_limit)) continue;
-      const Eigen::Vector3d x = state.p.col(i);
-      terrain_ref_.col(i) = x;
+      if (!rules.with_terrain(i)) continue;
+      if (!first_ && !moved(p + 3 * i, terrain_ref_.col(i).data(), limit2)) continue;
+      terrain_ref_.col(i) = state.p.col(i);
+      terrain_stale_[i] = static_cast<std::uint32_t>(terrain_rows_[i].size()) + 1;
       terrain_rows_[i].clear();
-      grid.gather_within(x, radius, terrain_rows_[i]);
-      stale_[i] = 1;
+      grid.gather_within(state.p.col(i), radius, terrain_rows_[i]);
     }
-  }, 256);
-  bool rebuilt = false;
+  }, 1024);
+  // Serial and cheap (a word per particle).
   for (int i = 0; i < n; ++i) {
-    terrain_rebuilds_ += stale_[i];
-    rebuilt = rebuilt || stale_[i];
-    stale_[i] = 0;
+    if (!terrain_stale_[i]) continue;
+    ++terrain_rebuilds_;
+    entries_ = entries_ + terrain_rows_[i].size() - (terrain_stale_[i] - 1);
+    terrain_stale_[i] = 0;
   }
-  if (!rules.any_may_hit_moving()) {
-    first_ = false;
-    if (rebuilt) count_entries();
-    return;
+}
+
+void ContactCandidates::rebuild_row(const State& state, const CollisionRules& rules, std::uint32_t i,
+                                    std::vector<RowEdit>& edits) {
+  const double* p = state.p.data();
+  const double* x = p + 3 * static_cast<std::size_t>(i);
+  const double r2 = (kRange + skin_) * (kRange + skin_);
+  std::vector<std::uint32_t>& row = moving_rows_[i];
+  // Partners that kept their row and no longer are within 2 + skin drop i.
+  for (const std::uint32_t j : row) {
+    if (moving_stale_[j]) continue;
+    if (!(sq_dist(x, p + 3 * static_cast<std::size_t>(j)) < r2)) edits.push_back({j, i, false});
   }
-  bool rebuild = first_;
-  const double moving_limit = (0.45 * skin_) * (0.45 * skin_);
-  for (int i = 0; i < n && !rebuild; ++i) {
-    // A NaN displacement also rebuilds: the comparison is written to be true then.
-    rebuild = !(sq_dist(p + 3 * i, moving_ref_.col(i).data()) <= moving_limit);
-  }
-  first_ = false;
-  if (rebuild) rebuild_moving(state, rules, pool);
-  if (rebuilt || rebuild) count_entries();
+  row.clear();
+  const bool source = rules.may_hit_moving(static_cast<int>(i));
+  grid_.visit_near(x, [&](std::uint32_t j) {
+    if (j == i) return;
+    if (!(sq_dist(x, p + 3 * static_cast<std::size_t>(j)) < r2)) return;
+    if (source && rules.moving_pair(state, static_cast<int>(i), static_cast<int>(j))) row.push_back(j);
+    // A partner that kept its row takes i now; one rebuilding finds i itself.
+    if (!moving_stale_[j] && rules.moving_pair(state, static_cast<int>(j), static_cast<int>(i))) {
+      edits.push_back({j, i, true});
+    }
+  });
+  std::sort(row.begin(), row.end());
 }
 
 void ContactCandidates::rebuild_moving(const State& state, const CollisionRules& rules,
                                        ThreadPool& pool) {
-  ++moving_rebuilds_;
   const int n = state.moving;
   const double* p = state.p.data();
-  moving_ref_ = state.p.leftCols(n);
-  const double radius = kRange + skin_;
-  const double r2 = radius * radius;
-  const double inv_h = 1.0 / radius;
-  // Bin every moving particle (any may be a j), sorted by (cell, index).
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
-  std::vector<std::int64_t> cell(3 * static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {
-    order[i] = {cell_key(p + 3 * i, inv_h, &cell[3 * static_cast<std::size_t>(i)]),
-                static_cast<std::uint32_t>(i)};
-  }
-  std::sort(order.begin(), order.end());
-  CellTable table;
-  std::size_t distinct = 0;
-  for (int k = 0; k < n; ++k) distinct += (k == 0 || order[k].first != order[k - 1].first);
-  table.reset(distinct);
-  for (int k = 0; k < n; ++k) {
-    const std::size_t s = table.slot(order[k].first);
-    if (table.keys[s] == CellTable::kEmpty) {
-      table.keys[s] = order[k].first;
-      table.begin[s] = static_cast<std::uint32_t>(k);
-    }
-    table.end[s] = static_cast<std::uint32_t>(k + 1);
-  }
+  const double limit = kMovingFraction * skin_;
+  const double limit2 = limit * limit;
+  // Which rows are stale: particles in the moving broad phase (they may hit,
+  // or be hit by, a moving particle) that moved kMovingFraction skin.
   pool.parallel_for(n, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
-      std::vector<std::uint32_t>& row = moving_rows_[i];
-      row.clear();
-      if (!rules.may_hit_moving(i)) continue;
-      const std::int64_t* c = &cell[3 * static_cast<std::size_t>(i)];
-      for (int dx = -1; dx <= 1; ++dx) {
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dz = -1; dz <= 1; ++dz) {
-            const std::int64_t cx = c[0] + dx, cy = c[1] + dy, cz = c[2] + dz;
-            if (cx < 0 || cy < 0 || cz < 0 || cx >= (1 << 21) || cy >= (1 << 21) ||
-                cz >= (1 << 21)) {
-              continue;
-            }
-            const std::uint64_t key = (static_cast<std::uint64_t>(cx) << 42) |
-                                      (static_cast<std::uint64_t>(cy) << 21) |
-                                      static_cast<std::uint64_t>(cz);
-            const std::size_t s = table.slot(key);
-            if (table.keys[s] != key) continue;
-            for (std::uint32_t k = table.begin[s]; k < table.end[s]; ++k) {
-              const std::uint32_t j = order[k].second;
-              if (j == static_cast<std::uint32_t>(i)) continue;
-              if (!(sq_dist(p + 3 * i, p + 3 * static_cast<std::size_t>(j)) < r2)) continue;
-              if (rules.moving_pair(state, i, static_cast<int>(j))) row.push_back(j);
-            }
-          }
-        }
-      }
-      std::sort(row.begin(), row.end());
+      const bool involved = rules.may_hit_moving(i) || rules.may_be_hit(i);
+      moving_stale_[i] = involved && (first_ || moved(p + 3 * i, moving_ref_.col(i).data(), limit2));
     }
-  }, 256);
-}
-
-void ContactCandidates::count_entries() {
-  entries_ = 0;
-  for (const auto& r : terrain_rows_) entries_ += r.size();
-  for (const auto& r : moving_rows_) entries_ += r.size();
+  }, 4096);
+  stale_list_.clear();
+  for (int i = 0; i < n; ++i) {
+    if (moving_stale_[i]) stale_list_.push_back(static_cast<std::uint32_t>(i));
+  }
+  if (stale_list_.empty()) return;
+  moving_rebuilds_ += static_cast<std::int64_t>(stale_list_.size());
+  // Re-bin the stale particles at their new reference positions (serial: the
+  // grid is shared), then rebuild their rows in parallel chunks.
+  for (const std::uint32_t i : stale_list_) {
+    moving_ref_.col(i) = state.p.col(i);
+    grid_.place(i, p + 3 * static_cast<std::size_t>(i));
+  }
+  const std::size_t chunks = (stale_list_.size() + kChunk - 1) / kChunk;
+  if (edits_.size() < chunks) edits_.resize(chunks);
+  std::size_t old_entries = 0, new_entries = 0;
+  for (const std::uint32_t i : stale_list_) old_entries += moving_rows_[i].size();
+  pool.parallel_for(static_cast<int>(chunks), [&](int begin, int end) {
+    for (int c = begin; c < end; ++c) {
+      std::vector<RowEdit>& edits = edits_[c];
+      edits.clear();
+      const std::size_t last = std::min(stale_list_.size(), (c + 1) * kChunk);
+      for (std::size_t k = c * kChunk; k < last; ++k) rebuild_row(state, rules, stale_list_[k], edits);
+    }
+  }, 4);
+  for (const std::uint32_t i : stale_list_) new_entries += moving_rows_[i].size();
+  // The edits touch rows that were not rebuilt: each row's set, kept sorted,
+  // is the same whatever order the edits come in.
+  for (std::size_t c = 0; c < chunks; ++c) {
+    for (const RowEdit& ed : edits_[c]) {
+      std::vector<std::uint32_t>& row = moving_rows_[ed.row];
+      const auto it = std::lower_bound(row.begin(), row.end(), ed.j);
+      const bool present = it != row.end() && *it == ed.j;
+      if (ed.add && !present) {
+        row.insert(it, ed.j);
+        ++new_entries;
+      } else if (!ed.add && present) {
+        row.erase(it);
+        ++old_entries;
+      }
+    }
+  }
+  entries_ = entries_ + new_entries - old_entries;
 }
 
 std::size_t ContactCandidates::bytes() const {
   std::size_t b = static_cast<std::size_t>(terrain_ref_.size() + moving_ref_.size()) * sizeof(double);
   for (const auto& r : terrain_rows_) b += r.capacity() * sizeof(std::uint32_t) + sizeof(r);
   for (const auto& r : moving_rows_) b += r.capacity() * sizeof(std::uint32_t) + sizeof(r);
-  return b;
+  b += (terrain_stale_.capacity() + stale_list_.capacity()) * sizeof(std::uint32_t) + moving_stale_.capacity();
+  for (const auto& e : edits_) b += sizeof(e) + e.capacity() * sizeof(RowEdit);
+  return b + grid_.bytes();
 }
 
 namespace {

@@ -1,12 +1,15 @@
 // The broad phase for C: per moving particle, the candidates j that pass the
 // collision rule and lie within 2 + skin, kept as Verlet lists. Every pair with
 // c_ij = 1 closer than 2 is a candidate (model.md section 1; issue 2, item 5).
+// Lists may hold more than that (pairs further than 2 add exactly zero), so
+// how often they are rebuilt never changes a result.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "collision_rules.h"
+#include "moving_grid.h"
 #include "state.h"
 #include "terrain_grid.h"
 #include "thread_pool.h"
@@ -18,10 +21,18 @@ class ContactCandidates {
   /// skin > 0: candidates are kept within 2 + skin of a particle.
   void init(const State& state, double skin);
 
-  /// Brings the lists up to date for the current positions. A particle's
-  /// terrain row is rebuilt once it has moved 0.9 skin from where the row was
-  /// built (terrain never moves); the moving rows are rebuilt together once
-  /// any moving particle has moved 0.45 skin (two particles close at most 0.9 skin).
+  /// Brings the lists up to date for the current positions, rebuilding only
+  /// the rows of particles that moved far enough to need it:
+  /// - terrain row of i: once i is 0.9 skin from where the row was built
+  ///   (terrain never moves);
+  /// - moving row of i: once i is kMovingFraction skin from its reference
+  ///   position; the rebuild also adds i to (and drops it from) the rows of
+  ///   the particles it now is (or no longer is) near, so that a pair missing
+  ///   from a row was at least 2 + skin apart when the later of its two
+  ///   particles rebuilt. Since then that particle has moved at most
+  ///   kMovingFraction skin and the other at most twice that (both of its
+  ///   positions are within kMovingFraction skin of its reference), so the
+  ///   pair is still further apart than 2 + skin (1 - 3 kMovingFraction) > 2.
   void update(const State& state, const CollisionRules& rules, const TerrainGrid& grid,
               ThreadPool& pool);
 
@@ -31,20 +42,37 @@ class ContactCandidates {
   /// Candidate entries over all rows (pairs whose distance is computed per step).
   std::size_t entries() const { return entries_; }
   std::size_t bytes() const;
+  /// Rows rebuilt so far (one per particle and rebuild).
   std::int64_t terrain_rebuilds() const { return terrain_rebuilds_; }
   std::int64_t moving_rebuilds() const { return moving_rebuilds_; }
 
+  /// Fraction of the skin a particle moves before its moving row is rebuilt
+  /// (below 1/3, with a margin for rounding in the displacement test).
+  static constexpr double kMovingFraction = 0.3;
+
  private:
+  struct RowEdit {
+    std::uint32_t row, j;  // add j to (or drop it from) the moving row of `row`
+    bool add;
+    bool operator<(const RowEdit& o) const { return row != o.row ? row < o.row : j < o.j; }
+  };
+  void rebuild_terrain(const State& state, const CollisionRules& rules, const TerrainGrid& grid,
+                       ThreadPool& pool);
   void rebuild_moving(const State& state, const CollisionRules& rules, ThreadPool& pool);
-  void count_entries();
+  void rebuild_row(const State& state, const CollisionRules& rules, std::uint32_t i,
+                   std::vector<RowEdit>& edits);
 
   double skin_ = 0.5;
   bool first_ = true;
   Eigen::Matrix3Xd terrain_ref_;  // (3 x moving) position when each terrain row was built
-  Eigen::Matrix3Xd moving_ref_;   // (3 x moving) positions at the last moving rebuild
+  Eigen::Matrix3Xd moving_ref_;   // (3 x moving) position when each moving row was rebuilt
   std::vector<std::vector<std::uint32_t>> terrain_rows_;  // (moving) ascending global j
   std::vector<std::vector<std::uint32_t>> moving_rows_;   // (moving) ascending global j
-  std::vector<std::uint8_t> stale_;                       // (moving) scratch flags
+  std::vector<std::uint32_t> terrain_stale_; // (moving) scratch: 1 + old size of a row rebuilt now
+  std::vector<std::uint8_t> moving_stale_;   // (moving) scratch: row rebuilt this step
+  std::vector<std::uint32_t> stale_list_;    // scratch: the stale moving rows, ascending
+  std::vector<std::vector<RowEdit>> edits_;  // scratch: edits per chunk of stale_list_
+  MovingGrid grid_;                          // moving particles by reference position
   std::size_t entries_ = 0;  // candidates over all rows, kept current by update()
   std::int64_t terrain_rebuilds_ = 0;
   std::int64_t moving_rebuilds_ = 0;

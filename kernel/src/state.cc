@@ -25,6 +25,13 @@ void State::commit() {
   m.leftCols(moving) = m_next;
 }
 
+void State::commit_rows(int begin, int end) {
+  const int n = end - begin;
+  p.middleCols(begin, n) = p_next.middleCols(begin, n);
+  v.middleCols(begin, n) = v_next.middleCols(begin, n);
+  m.middleCols(begin, n) = m_next.middleCols(begin, n);
+}
+
 std::size_t State::bytes() const {
   const std::size_t col = 3 * sizeof(double);
   return static_cast<std::size_t>(p.cols()) * (4 * col + sizeof(double)) +

@@ -35,6 +35,8 @@ struct State {
 
   /// Makes the next state current (moving columns only; statics never change).
   void commit();
+  /// commit() for moving columns [begin, end) only (threads split the copy).
+  void commit_rows(int begin, int end);
 
   /// Bytes held per particle kind, for the memory report.
   std::size_t bytes() const;

@@ -1,5 +1,6 @@
 #include "step.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -24,21 +25,32 @@ MutableColumns own_columns(Eigen::Matrix3Xd& m, Block b) {
 
 }  // namespace
 
-// Runs f(e) for every entity on the pool. An exception from plugin code must
-// not escape a worker thread (that would end the process): it is kept, and
-// the lowest entity's is rethrown naming plugin, entity and step.
+// Runs f(e) for every entity on the pool, then checks the entity's rows of
+// `out` for non-finite values there too (while they are in cache). An
+// exception from plugin code must not escape a worker thread (that would end
+// the process): it is kept, and the lowest entity's is rethrown naming
+// plugin, entity and step; failing that, the lowest non-finite particle is
+// reported as `value`.
 template <class F>
-void for_each_entity(World& world, const char* what, F&& f) {
+void for_each_entity(World& world, const char* what, const Eigen::Matrix3Xd& out, const char* value,
+                     F&& f) {
   const int entities = static_cast<int>(world.layout.entities.size());
   std::vector<std::string> failures(entities);
+  std::vector<int> non_finite(entities, -1);
   world.pool().parallel_for(entities, [&](int begin, int end) {
     for (int e = begin; e < end; ++e) {
       try {
         f(e);
       } catch (const std::exception& ex) {
         failures[e] = ex.what();
+        continue;
       } catch (...) {
         failures[e] = "unknown exception";
+        continue;
+      }
+      const Block b = world.layout.entities[e].block;
+      for (int i = b.first; i < b.first + b.count && non_finite[e] < 0; ++i) {
+        if (!std::isfinite(out(0, i)) || !std::isfinite(out(1, i)) || !std::isfinite(out(2, i))) non_finite[e] = i;
       }
     }
   }, 8);
@@ -48,21 +60,19 @@ void for_each_entity(World& world, const char* what, F&& f) {
     throw SimulationError("step " + std::to_string(world.step_count + 1) + ": entity '" + slot.name +
                           "' (plugin " + slot.plugin + "): " + what + " threw: " + failures[e]);
   }
+  for (int e = 0; e < entities; ++e) {
+    if (non_finite[e] >= 0) fail_non_finite(world, non_finite[e], value);
+  }
 }
 
 void evaluate_reactions(World& world) {
   State& st = world.state;
-  for_each_entity(world, "React", [&](int e) {
+  for_each_entity(world, "React", st.r, "R (from the plugin's React)", [&](int e) {
     const EntitySlot& slot = world.layout.entities[e];
     MutableColumns r = own_columns(st.r, slot.block);
     r.setZero();
     slot.entity->react(step_context(world, e), r);
   });
-  for (int i = 0; i < st.moving; ++i) {
-    if (!std::isfinite(st.r(0, i)) || !std::isfinite(st.r(1, i)) || !std::isfinite(st.r(2, i))) {
-      fail_non_finite(world, i, "R (from the plugin's React)");
-    }
-  }
 }
 
 namespace {
@@ -100,14 +110,12 @@ void evaluate_forces(World& world) {
 
 void evaluate_memory(World& world) {
   State& st = world.state;
-  st.m_next = st.m.leftCols(st.moving);
-  for_each_entity(world, "Remember", [&](int e) {
+  for_each_entity(world, "Remember", st.m_next, "memory (from the plugin's Remember)", [&](int e) {
     const EntitySlot& slot = world.layout.entities[e];
-    slot.entity->remember(step_context(world, e), own_columns(st.m_next, slot.block));
+    MutableColumns own = own_columns(st.m_next, slot.block);
+    own = st.m.middleCols(slot.block.first, slot.block.count);
+    slot.entity->remember(step_context(world, e), own);
   });
-  for (int i = 0; i < st.moving; ++i) {
-    if (!st.m_next.col(i).allFinite()) fail_non_finite(world, i, "memory (from the plugin's Remember)");
-  }
 }
 
 namespace {
@@ -141,7 +149,17 @@ void step(World& world) {
   evaluate_forces(world);
   {
     PhaseTimer t(world.profile, Phase::Integrate, timed, kProfileWeight);
-    bool finite = integrate_rows(st, world.settings.time_step, 0, st.moving);
+    // Rows in fixed parts; each part's flag is its own word (no sharing).
+    constexpr int kRowsPerPart = 2048;
+    const int parts = (st.moving + kRowsPerPart - 1) / kRowsPerPart;
+    std::vector<std::uint8_t> part_finite(parts, 1);
+    world.pool().parallel_for(parts, [&](int b, int e) {
+      for (int k = b; k < e; ++k) {
+        const int first = k * kRowsPerPart, last = std::min(st.moving, first + kRowsPerPart);
+        part_finite[k] = integrate_rows(st, world.settings.time_step, first, last);
+      }
+    }, 1);
+    const bool finite = std::find(part_finite.begin(), part_finite.end(), 0) == part_finite.end();
     if (!finite) {
       for (int i = 0; i < st.moving; ++i) {
         if (!st.v_next.col(i).allFinite()) fail_non_finite(world, i, "velocity");
@@ -153,7 +171,7 @@ void step(World& world) {
     PhaseTimer t(world.profile, Phase::Remember, timed, kProfileWeight);
     evaluate_memory(world);
   }
-  st.commit();
+  world.pool().parallel_for(st.moving, [&](int b, int e) { st.commit_rows(b, e); }, 4096);
   ++world.step_count;
   ++world.profile.steps;
   world.profile.pair_evaluations +=

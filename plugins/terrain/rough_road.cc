@@ -38,12 +38,24 @@ Eigen::Vector3d rough_road_point(int i) {
          8.0 * Eigen::Vector3d(std::cos(2.0 * q * kG), 0.0, std::sin(2.0 * q * kG));
 }
 
-RoughRoad::RoughRoad() {
+RoughRoad::RoughRoad(int tiles_x, int tiles_z) : tiles_x_(tiles_x), tiles_z_(tiles_z) {
   for (int a = 0; a < kRoughRoadRings; ++a) centre_[a] = rough_road_centre(a);
 }
 
+// The 1800 points are evaluated once (4 trigonometric calls each) and copied
+// with an exact offset per tile: a million particles load in milliseconds.
 void RoughRoad::positions(MutableColumns p) const {
   for (int i = 0; i < kRoughRoadCount; ++i) p.col(i) = rough_road_point(i);
+  for (long long t = 1; t < static_cast<long long>(tiles_x_) * tiles_z_; ++t) {
+    const double ox = kRoughRoadTilePitch * static_cast<double>(t / tiles_z_);
+    const double oz = kRoughRoadTilePitch * static_cast<double>(t % tiles_z_);
+    const Eigen::Index first = static_cast<Eigen::Index>(t * kRoughRoadCount);
+    for (int i = 0; i < kRoughRoadCount; ++i) {
+      p(0, first + i) = p(0, i) + ox;
+      p(1, first + i) = p(1, i);
+      p(2, first + i) = p(2, i) + oz;
+    }
+  }
 }
 
 // Nearest point on the polyline c_0 .. c_59 (3-D distance). Segment s runs
@@ -55,14 +67,22 @@ Progress RoughRoad::progress(const Eigen::Vector3d& x) const {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     return {nan, nan};
   }
+  // The tile whose square [-34, 46) + pitch (tx, tz) holds x; beyond the
+  // tiled area, the nearest edge tile.
+  auto tile = [](double c, int n) {
+    const double t = std::floor((c + 34.0) / kRoughRoadTilePitch);
+    return std::clamp(t, 0.0, static_cast<double>(n - 1));
+  };
+  const Eigen::Vector3d local =
+      x - kRoughRoadTilePitch * Eigen::Vector3d(tile(x.x(), tiles_x_), 0.0, tile(x.z(), tiles_z_));
   double best = std::numeric_limits<double>::infinity();
   Progress out;
   for (int s = 0; s + 1 < kRoughRoadRings; ++s) {
     // u is never zero: the centres' x = 8 + 30 cos(0.5 a g) falls strictly with a.
     const Eigen::Vector3d u = centre_[s + 1] - centre_[s];
-    double t = (x - centre_[s]).dot(u) / u.squaredNorm();
+    double t = (local - centre_[s]).dot(u) / u.squaredNorm();
     t = std::clamp(t, 0.0, 1.0);
-    const double d2 = (x - (centre_[s] + t * u)).squaredNorm();
+    const double d2 = (local - (centre_[s] + t * u)).squaredNorm();
     if (d2 < best) {
       best = d2;
       out.along = s + t;

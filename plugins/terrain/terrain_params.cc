@@ -12,6 +12,7 @@ namespace {
 constexpr double kMaxLength = 1e6;
 constexpr double kDefaultSize[2] = {60.0, 60.0};  // model.md section 4: nx = nz = 60
 constexpr double kDefaultOrigin[2] = {0.0, 0.0};
+constexpr double kDefaultTiles[2] = {1.0, 1.0};
 
 // Keys that only mean something for shape = "flat".
 constexpr const char* kFlatKeys[] = {"size", "spacing", "height", "origin"};
@@ -64,6 +65,24 @@ bool read_size(const ParamSet& params, FlatSpec& flat, PluginError& err) {
   return true;
 }
 
+// tiles = [nx, nz]: whole numbers >= 1, at most kMaxFlatParticles particles in all.
+bool read_tiles(const ParamSet& params, TerrainConfig& out, PluginError& err) {
+  const ParamValue* v = find(params, "tiles", err);
+  if (!v) return false;
+  const std::vector<double>& n = v->list;
+  bool ok = n.size() == 2;
+  for (double e : n) ok = ok && std::isfinite(e) && e >= 1.0 && std::floor(e) == e;
+  if (!ok) return fail(err, "tiles", "tiles = " + list_text(n) + ": must be [nx, nz], whole numbers >= 1");
+  const double count = n[0] * n[1] * 1800.0;
+  if (count > kMaxFlatParticles) {
+    return fail(err, "tiles", "tiles = " + list_text(n) + " gives " + num(count) + " particles; at most " +
+                                  num(kMaxFlatParticles));
+  }
+  out.tiles_x = static_cast<int>(n[0]);
+  out.tiles_z = static_cast<int>(n[1]);
+  return true;
+}
+
 bool read_length(const ParamSet& params, const char* key, bool positive, double& out,
                  PluginError& err) {
   const ParamValue* v = find(params, key, err);
@@ -109,6 +128,8 @@ const ParamSpec kTerrainParams[kTerrainParamCount] = {
      "flat only: y of the plane"},
     {"origin", ParamType::List, 0.0, nullptr, -kMaxLength, kMaxLength, "", kDefaultOrigin, 2,
      "length", "flat only: [x0, z0], the corner particle (index 0)"},
+    {"tiles", ParamType::List, 0.0, nullptr, 1.0, kMaxFlatParticles, "", kDefaultTiles, 2, "copies",
+     "rough_road only: [nx, nz] copies of the road, 80 apart in x and z (index order: x-major)"},
 };
 
 bool read_terrain_config(const ParamSet& params, TerrainConfig& out, PluginError& err) {
@@ -125,11 +146,14 @@ bool read_terrain_config(const ParamSet& params, TerrainConfig& out, PluginError
       }
     }
     out.shape = Shape::RoughRoad;
-    return true;
+    return read_tiles(params, out, err);
   }
   if (shape->text != "flat") {
     return fail(err, "shape",
                 "shape = \"" + shape->text + "\": must be \"rough_road\" or \"flat\"");
+  }
+  if (params.has("tiles") && params.value("tiles").place.line != 0) {
+    return fail(err, "tiles", "tiles applies only to shape = \"rough_road\"; shape is \"flat\"");
   }
   out.shape = Shape::Flat;
   return read_size(params, out.flat, err) &&

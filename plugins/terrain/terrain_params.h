@@ -15,9 +15,10 @@ enum class Shape { RoughRoad, Flat };
 struct TerrainConfig {
   Shape shape = Shape::RoughRoad;
   FlatSpec flat;  ///< only when shape == Flat
+  int tiles_x = 1, tiles_z = 1;  ///< only when shape == RoughRoad: copies in x and z
 };
 
-inline constexpr std::uint32_t kTerrainParamCount = 5;
+inline constexpr std::uint32_t kTerrainParamCount = 6;
 extern const ParamSpec kTerrainParams[kTerrainParamCount];
 
 /// Largest flat road, nx * nz (refused above this before anything is allocated).

@@ -18,7 +18,7 @@ sixmat::Terrain* create_terrain(const sixmat::ParamSet& params, sixmat::PluginEr
     sixmat::terrains::TerrainConfig config;
     if (!sixmat::terrains::read_terrain_config(params, config, err)) return nullptr;
     if (config.shape == Shape::Flat) return new sixmat::terrains::FlatRoad(config.flat);
-    return new sixmat::terrains::RoughRoad();
+    return new sixmat::terrains::RoughRoad(config.tiles_x, config.tiles_z);
   } catch (const std::exception& e) {
     err.key.clear();
     err.message = std::string("terrain: ") + e.what();

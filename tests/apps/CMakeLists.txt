@@ -77,7 +77,8 @@ set(SIXMAT_BAD_FILES
   "bad_unknown_plugin_key|5:1|unknown key 'musle'"
   "bad_type_plugin_integer|5:14|'half_cycle' must be an integer, not a float"
   "bad_plugin_param_out_of_range|5:11|'damping' = 1.5 is out of range"
-  "bad_terrain_flat_key_on_rough_road|11:8|'size': size applies only to shape")
+  "bad_terrain_flat_key_on_rough_road|11:8|'size': size applies only to shape"
+  "bad_terrain_tiles_on_flat|11:9|'tiles': tiles applies only to shape")
 foreach(entry IN LISTS SIXMAT_BAD_FILES)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 stem)

@@ -47,6 +47,28 @@ std::uint64_t state_hash(const World& world) {
   return h;
 }
 
+// The hash after kSteps steps on `threads` threads; the pool must really have
+// split work between them (else the comparison would prove nothing).
+std::uint64_t hash_after_steps(int threads) {
+  auto world = many_chains_world(threads);
+  EXPECT_EQ(world->pool().size(), threads);
+  run(*world, kSteps);
+  if (threads > 1) {
+    EXPECT_GT(world->pool().dispatches(), 5 * kSteps) << threads << " threads";
+  }
+  // Rows were rebuilt in parallel and edited across entities (contacts between chains).
+  EXPECT_GT(world->contacts.moving_rebuilds(), 20 * world->moving());
+  return state_hash(*world);
+}
+
+// Issue 8: 1, 2 and 3 threads give the same bits; with 3 threads the rows
+// split unevenly (4340 is not a multiple of 3), entities 70 / 3 likewise.
+TEST(Determinism, OneTwoAndThreeThreadsBitIdentical) {
+  const std::uint64_t one = hash_after_steps(1);
+  EXPECT_EQ(hash_after_steps(2), one) << "1 vs 2 threads";
+  EXPECT_EQ(hash_after_steps(3), one) << "1 vs 3 threads";
+}
+
 TEST(Determinism, StateHashIndependentOfThreadsAndRuns) {
   auto one = many_chains_world(1);
   ASSERT_GE(one->moving(), 4096);

@@ -19,7 +19,7 @@ const ParamSpec* spec(const char* key) {
 }
 
 TEST(TerrainParams, DeclaredKeys) {
-  EXPECT_EQ(kTerrainDescriptor.param_count, 5u);
+  EXPECT_EQ(kTerrainDescriptor.param_count, 6u);
   const ParamSpec* shape = spec("shape");
   ASSERT_TRUE(shape);
   EXPECT_EQ(shape->type, ParamType::String);
@@ -138,6 +138,26 @@ TEST(TerrainParams, FlatKeyOnRoughRoad) {
   set_text(explicit_shape, "shape", "rough_road");
   PluginError err;
   EXPECT_TRUE(create(explicit_shape, err)) << err.message;
+}
+
+// tiles (issue 8): whole numbers >= 1, bounded in particles, Rough Road only.
+TEST(TerrainParams, BadTiles) {
+  for (const std::vector<double>& bad : std::vector<std::vector<double>>{
+           {0.0, 3.0}, {2.5, 1.0}, {2.0}, {NAN, 1.0}, {1e4, 1e4}}) {
+    ParamSet ps = defaults();
+    ParamValue v = ps.value("tiles");
+    v.list = bad;
+    ps.set("tiles", v);
+    expect_error(ps, "tiles");
+  }
+  ParamSet on_flat = flat();
+  ParamValue v = on_flat.value("tiles");
+  v.place.line = 9;
+  on_flat.set("tiles", v);
+  expect_error(on_flat, "tiles");
+  PluginError err;
+  create(on_flat, err);
+  EXPECT_NE(err.message.find("rough_road"), std::string::npos) << err.message;
 }
 
 // A hand-made ParamSet without a declared key is an error, not a throw.

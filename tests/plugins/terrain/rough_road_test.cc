@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "terrain_test_util.h"
@@ -151,6 +152,42 @@ TEST(RoughRoadProgress, NotFiniteInNotFiniteOut) {
   const Progress pr = t->progress(Eigen::Vector3d(std::nan(""), 0.0, 0.0));
   EXPECT_TRUE(std::isnan(pr.along));
   EXPECT_TRUE(std::isnan(pr.lateral));
+}
+
+}  // namespace
+}  // namespace sixmat::terrain_test
+
+namespace sixmat::terrain_test {
+namespace {
+
+// Tiled Rough Road (issue 8): tile (tx, tz) is the road moved by exactly
+// 80 (tx, 0, tz), tiles follow one another x-major, and progress on a tile
+// is that of the same point on the first road.
+TEST(RoughRoadTiles, ExactCopiesInOrderWithTheirOwnProgress) {
+  ParamSet ps = defaults();
+  set_list(ps, "tiles", {3.0, 2.0});
+  PluginError err;
+  TerrainPtr t = create(ps, err);
+  ASSERT_TRUE(t) << err.message;
+  ASSERT_EQ(t->particle_count(), 6 * 1800);
+  const Eigen::Matrix3Xd p = positions_of(*t);
+  TerrainPtr one = create(defaults(), err);
+  const Eigen::Matrix3Xd road = positions_of(*one);
+  int mismatches = 0;
+  for (int tile = 0; tile < 6; ++tile) {
+    const double ox = 80.0 * (tile / 2), oz = 80.0 * (tile % 2);
+    for (int i = 0; i < 1800; ++i) {
+      const Eigen::Vector3d got = p.col(tile * 1800 + i);
+      mismatches += got.x() != road(0, i) + ox || got.y() != road(1, i) || got.z() != road(2, i) + oz;
+    }
+    // A ring centre of this tile is at its own ring index, as on the first road.
+    const Eigen::Vector3d centre = terrains::rough_road_centre(17) + Eigen::Vector3d(ox, 0.0, oz);
+    EXPECT_NEAR(t->progress(centre).along, 17.0, 1e-9) << "tile " << tile;
+    EXPECT_NEAR(t->progress(centre).lateral, 0.0, 1e-9) << "tile " << tile;
+  }
+  EXPECT_EQ(mismatches, 0);
+  // The first tile is the paper's road bit for bit.
+  EXPECT_EQ(std::memcmp(p.data(), road.data(), sizeof(double) * 3 * 1800), 0);
 }
 
 }  // namespace

@@ -1,0 +1,160 @@
+// Speed at scale (issue 8): the crowd worlds of worlds/ through the whole
+// product (plugin loader, read_world_file, build_world, sixmat::step with the
+// plugins' React and Remember), on 1 and on 2 threads.
+//
+// Each (scene, threads) pair has its own world, built from the file and
+// warmed up by kWarmupSteps steps outside the timing, and every repetition
+// times the same fixed number of steps, so the 1- and 2-thread worlds take
+// exactly the same steps (results do not depend on the thread count) and
+// their ratio compares equal work. Rates are of wall time (threads share
+// it), in moving-particle-steps per second: moving particles x steps / s.
+//
+// The closing Markdown table gives medians over the repetitions (3 unless
+// --benchmark_repetitions says otherwise, interleaved at random), the 2 / 1
+// thread ratio, the targets, the memory per moving and per static particle,
+// and how long reading and building each world took (the terrain load).
+//
+// Flags: Google Benchmark's, and --scale_quick (crowd_100 only: a smoke run).
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "memory_report.h"
+#include "plugin_library.h"
+#include "step.h"
+#include "summary_reporter.h"
+#include "world_loader.h"
+
+#ifndef SIXMAT_WORLDS_DIR
+#error "SIXMAT_WORLDS_DIR (the worlds/ folder) must be defined"
+#endif
+
+namespace {
+
+using sixmat::World;
+using sixmat::bench::fixed;
+using sixmat::bench::grouped;
+using sixmat::bench::met;
+using sixmat::bench::SummaryReporter;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kWarmupSteps = 50;
+
+struct CrowdSpec {
+  const char* name;     // benchmark name prefix
+  const char* file;     // in worlds/
+  double target;        // moving-particle-steps/s on one thread (0: none)
+  int steps;            // timed steps per repetition
+};
+
+const CrowdSpec kCrowds[] = {
+    {"crowd_100", "crowd_100.toml", 10e6, 400},
+    {"crowd_1000", "crowd_1000.toml", 8e6, 40},
+    {"crowd_rough_road", "crowd_rough_road.toml", 0.0, 60},
+};
+constexpr double kSpeedupTarget = 1.8;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+struct Crowd {
+  std::unique_ptr<sixmat::PluginRegistry> registry;  // outlives the world (declared first)
+  sixmat::WorldDefinition def;
+  std::unique_ptr<World> world;
+  double read_seconds = 0.0, build_seconds = 0.0;
+};
+
+Crowd& cached_crowd(const CrowdSpec& spec, int threads) {
+  static std::map<std::string, std::unique_ptr<Crowd>> cache;
+  std::unique_ptr<Crowd>& c = cache[std::string(spec.name) + "/" + std::to_string(threads)];
+  if (c) return *c;
+  c = std::make_unique<Crowd>();
+  c->registry = std::make_unique<sixmat::PluginRegistry>(sixmat::PluginRegistry::default_search_path({}));
+  const auto t0 = Clock::now();
+  c->def = sixmat::read_world_file(std::filesystem::path(SIXMAT_WORLDS_DIR) / spec.file, *c->registry);
+  c->read_seconds = seconds_since(t0);
+  c->def.simulation.threads = threads;
+  const auto t1 = Clock::now();
+  c->world = sixmat::build_world(c->def);
+  c->build_seconds = seconds_since(t1);
+  c->world->set_threads(threads);
+  sixmat::run(*c->world, kWarmupSteps);
+  return *c;
+}
+
+void bm_crowd(benchmark::State& bs, const CrowdSpec* spec, int threads) {
+  Crowd* c = nullptr;
+  try {
+    c = &cached_crowd(*spec, threads);
+  } catch (const std::exception& e) {
+    bs.SkipWithError(e.what());
+    return;
+  }
+  World& w = *c->world;
+  for (auto _ : bs) sixmat::step(w);
+  const double moving = w.moving(), statics = w.size() - w.moving();
+  bs.counters["moving_steps_per_s"] =
+      benchmark::Counter(moving * static_cast<double>(bs.iterations()), benchmark::Counter::kIsRate);
+  bs.counters["moving"] = moving;
+  bs.counters["static"] = statics;
+  const sixmat::MemoryReport mem = sixmat::memory_report(w);
+  bs.counters["bytes_per_moving"] = mem.per_moving;
+  bs.counters["bytes_per_static"] = mem.per_static;
+  bs.counters["read_s"] = c->read_seconds;
+  bs.counters["build_s"] = c->build_seconds;
+}
+
+std::string bench_name(const CrowdSpec& s, int threads) {
+  return std::string(s.name) + "/threads:" + std::to_string(threads);
+}
+
+void print_summary(const SummaryReporter& rep) {
+  std::printf("\n<!-- scale_bench summary: medians of %zu repetitions, wall time -->\n",
+              rep.repetitions(bench_name(kCrowds[0], 1)));
+  std::printf("| world | moving | static | 1 thread (M moving-particle-steps/s) | target | met? | "
+              "2 threads | 2 / 1 | target | met? |\n");
+  std::printf("|---|---:|---:|---:|---|---|---:|---:|---|---|\n");
+  for (const CrowdSpec& s : kCrowds) {
+    const std::string one = bench_name(s, 1), two = bench_name(s, 2);
+    const double r1 = rep.median(one, "moving_steps_per_s"), r2 = rep.median(two, "moving_steps_per_s");
+    const double ratio = r2 / r1;
+    const bool has_target = s.target > 0.0;
+    std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | >= %.1fx | %s |\n", s.name,
+                grouped(rep.median(one, "moving")).c_str(), grouped(rep.median(one, "static")).c_str(),
+                fixed(r1 / 1e6, 2).c_str(), has_target ? (">= " + fixed(s.target / 1e6, 0) + " M").c_str() : "-",
+                has_target ? met(std::isfinite(r1), r1 >= s.target) : "-", fixed(r2 / 1e6, 2).c_str(),
+                fixed(ratio, 2).c_str(), kSpeedupTarget, met(std::isfinite(ratio), ratio >= kSpeedupTarget));
+  }
+  std::printf("\n| world | bytes per moving particle | bytes per static particle | read (s) | build (s) |\n");
+  std::printf("|---|---:|---:|---:|---:|\n");
+  for (const CrowdSpec& s : kCrowds) {
+    const std::string one = bench_name(s, 1);
+    std::printf("| %s | %s | %s | %s | %s |\n", s.name, grouped(rep.median(one, "bytes_per_moving")).c_str(),
+                grouped(rep.median(one, "bytes_per_static")).c_str(), fixed(rep.median(one, "read_s"), 3).c_str(),
+                fixed(rep.median(one, "build_s"), 3).c_str());
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = sixmat::bench::has_flag(argc, argv, "--scale_quick");
+  for (const CrowdSpec& s : kCrowds) {
+    if (quick && std::string(s.name) != "crowd_100") continue;
+    for (int threads : {1, 2}) {
+      benchmark::RegisterBenchmark(bench_name(s, threads).c_str(), bm_crowd, &s, threads)
+          ->Iterations(s.steps)
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  return sixmat::bench::run_with_summary(argc, argv, "--scale_quick", print_summary);
+}
