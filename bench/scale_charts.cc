@@ -125,7 +125,10 @@ int main(int argc, char** argv) {
     moving_plot.x_label = "moving particles";
     moving_plot.y_label = "microseconds per step";
     moving_plot.log_x = moving_plot.log_y = true;
-    sixmat::viz::Series measured{"measured", mx, my};
+    sixmat::viz::Series measured;
+    measured.name = "measured";
+    measured.x = mx;
+    measured.y = my;
     measured.mark = sixmat::viz::Mark::LineAndPoints;
     moving_plot.series = {measured, reference(mx, my, 1.0, "linear (slope 1)")};
     sixmat::viz::write_line_plot(moving_plot, out / "scale_moving.png");
@@ -149,7 +152,10 @@ int main(int argc, char** argv) {
     terrain_plot.x_label = "static (terrain) particles";
     terrain_plot.y_label = "microseconds per step";
     terrain_plot.log_x = terrain_plot.log_y = true;
-    sixmat::viz::Series tmeasured{"measured", tx, ty};
+    sixmat::viz::Series tmeasured;
+    tmeasured.name = "measured";
+    tmeasured.x = tx;
+    tmeasured.y = ty;
     tmeasured.mark = sixmat::viz::Mark::LineAndPoints;
     terrain_plot.series = {tmeasured, reference(tx, ty, 0.0, "flat (slope 0)")};
     sixmat::viz::write_line_plot(terrain_plot, out / "scale_terrain.png");

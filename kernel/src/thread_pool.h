@@ -2,16 +2,17 @@
 // function of (n, threads), and every row is computed alone, so results never
 // depend on the thread count (design.md section 6.9).
 //
-// A step runs a dozen short parallel loops, so a dispatch must cost far less
-// than a condition-variable wake-up (tens of microseconds, more on a loaded
-// machine): workers spin on an atomic generation counter for a while after
-// each job and only then sleep (C++20 atomic wait, a futex on Linux); the
-// caller spins the same way for the workers to finish. No lock is taken on
-// the way: the job is published by the release store of the generation.
+// Workers block on a condition variable between jobs. A spinning pool (an
+// atomic generation counter, workers and caller busy-waiting before they
+// block) was tried for issue 8 and measured 3 to 80 times slower per
+// dispatch than this one on the shared 2-core machine (load 7 to 10): a
+// spinning thread holds a core the other thread of the job needs, while a
+// woken sleeper is scheduled at once. The step keeps dispatches few instead.
 #pragma once
 
-#include <atomic>
+#include <condition_variable>
 #include <functional>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -29,7 +30,7 @@ class ThreadPool {
 
   /// Runs fn(begin, end) over [0, n) split into up to size() contiguous parts,
   /// the caller taking the first. Below min_per_thread items per part it runs
-  /// fewer parts (a dispatch costs more than a tiny loop). fn must not throw.
+  /// fewer parts (thread wake-ups cost more than small loops).
   void parallel_for(int n, const std::function<void(int, int)>& fn, int min_per_thread = 512);
 
   /// Jobs handed to workers so far (for tests and profiles).
@@ -39,15 +40,15 @@ class ThreadPool {
   void worker_loop(int index);
 
   std::vector<std::thread> workers_;
-  const std::function<void(int, int)>* job_ = nullptr;  // published by generation_
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  const std::function<void(int, int)>* job_ = nullptr;
   int job_n_ = 0;
   int job_parts_ = 0;
+  unsigned generation_ = 0;
+  int pending_ = 0;
+  bool stop_ = false;
   long long dispatches_ = 0;
-  alignas(64) std::atomic<unsigned> generation_{0};
-  std::atomic<int> sleeping_{0};  // workers blocked in generation_.wait
-  std::atomic<bool> stop_{false};
-  alignas(64) std::atomic<int> pending_{0};  // worker parts not yet finished
-  std::atomic<bool> caller_sleeping_{false};
 };
 
 }  // namespace sixmat

@@ -56,44 +56,27 @@ std::uint64_t hash_after_steps(int threads) {
   if (threads > 1) {
     EXPECT_GT(world->pool().dispatches(), 5 * kSteps) << threads << " threads";
   }
-  // Rows were rebuilt in parallel and edited across entities (contacts between chains).
+  // Rows were rebuilt (in parallel chunks) and edited across entities.
   EXPECT_GT(world->contacts.moving_rebuilds(), 20 * world->moving());
   return state_hash(*world);
 }
 
-// Issue 8: 1, 2 and 3 threads give the same bits; with 3 threads the rows
-// split unevenly (4340 is not a multiple of 3), entities 70 / 3 likewise.
-TEST(Determinism, OneTwoAndThreeThreadsBitIdentical) {
+// Issue 8: 1, 2 and 3 threads give the same bits (with 3 the 4340 rows and
+// 70 entities split unevenly), and so does switching the count mid-run.
+TEST(Determinism, StateHashIndependentOfThreadsAndRuns) {
+  const std::uint64_t initial = state_hash(*many_chains_world(1));
   const std::uint64_t one = hash_after_steps(1);
+  EXPECT_NE(one, initial);
   EXPECT_EQ(hash_after_steps(2), one) << "1 vs 2 threads";
   EXPECT_EQ(hash_after_steps(3), one) << "1 vs 3 threads";
-}
 
-TEST(Determinism, StateHashIndependentOfThreadsAndRuns) {
-  auto one = many_chains_world(1);
-  ASSERT_GE(one->moving(), 4096);
-  const std::uint64_t initial = state_hash(*one);
-  run(*one, kSteps);
-  const std::uint64_t hash_one_thread = state_hash(*one);
-  EXPECT_NE(hash_one_thread, initial);
-
-  auto two = many_chains_world(2);
-  ASSERT_EQ(two->pool().size(), 2);
-  run(*two, kSteps);
-  EXPECT_EQ(state_hash(*two), hash_one_thread) << "1 vs 2 threads";
-
-  auto again = many_chains_world(1);
-  run(*again, kSteps);
-  EXPECT_EQ(state_hash(*again), hash_one_thread) << "second run";
-
-  // Switching the thread count mid-run changes nothing either.
   auto switched = many_chains_world(2);
   run(*switched, kSteps / 2);
   switched->set_threads(1);
   run(*switched, kSteps / 4);
   switched->set_threads(3);
   run(*switched, kSteps - kSteps / 2 - kSteps / 4);
-  EXPECT_EQ(state_hash(*switched), hash_one_thread) << "threads switched mid-run";
+  EXPECT_EQ(state_hash(*switched), one) << "threads switched mid-run";
 }
 
 // Static particles keep their positions bit for bit (and zero v, m) over

@@ -32,7 +32,7 @@ TEST(TerrainDll, ExportsTheDescriptor) {
   EXPECT_EQ(d.create_entity, nullptr);
   ASSERT_NE(d.create_terrain, nullptr);
   ASSERT_NE(d.destroy_terrain, nullptr);
-  ASSERT_EQ(d.param_count, 5u);
+  ASSERT_EQ(d.param_count, 6u);
 
   // Create and destroy through the library; the object dies before lib.
   {
