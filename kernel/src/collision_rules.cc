@@ -6,6 +6,9 @@ namespace {
 // Entities up to this many particles have their own-pair rule scanned into a
 // bit matrix (512 KiB at the limit); larger ones are asked pair by pair.
 constexpr int kScanLimit = 2048;
+// Own pairs are found by a scan of the entity's particles up to this size
+// (cheaper than 27 grid cells), through the moving grid above it.
+constexpr int kOwnScanLimit = 256;
 }  // namespace
 
 void CollisionRules::build(const State& state, const BlockLayout& layout, bool collide_entities) {
@@ -51,8 +54,11 @@ void CollisionRules::build(const State& state, const BlockLayout& layout, bool c
       }
       if (!scan && count > 1) may_be_hit_[g] = 1;
       may_hit_moving_[g] = other_[g] || own_any;
+      b.any = b.any || own_any;
       any_moving_ = any_moving_ || may_hit_moving_[g];
     }
+    b.scan = scan && count <= kOwnScanLimit;
+    b.meets_others = hits_other;
     if (hits_other) {
       ++hitting_entities;
       last_hitting = static_cast<int>(e);
@@ -61,6 +67,7 @@ void CollisionRules::build(const State& state, const BlockLayout& layout, bool c
   for (std::size_t e = 0; e < layout.entities.size(); ++e) {
     const bool hit_by_other = hitting_entities >= 2 || (hitting_entities == 1 && last_hitting != static_cast<int>(e));
     if (!hit_by_other) continue;
+    own_[e].meets_others = true;
     const Block blk = layout.entities[e].block;
     for (int i = 0; i < blk.count; ++i) may_be_hit_[blk.global(i)] = 1;
   }

@@ -35,6 +35,15 @@ class CollisionRules {
   bool any_may_hit_moving() const { return any_moving_; }
   std::size_t bytes() const;
 
+  const BlockLayout& layout() const { return *layout_; }
+  /// Entity e's own pairs are found by scanning its particles (a small entity
+  /// with its rule in a bit matrix) rather than through the moving grid.
+  bool scans_own(int e) const { return own_[e].scan; }
+  /// Some pair within entity e collides (own candidate rows are needed).
+  bool has_own(int e) const { return own_[e].any; }
+  /// Entity e can meet another entity at all (it hits others or is hit by them).
+  bool meets_others(int e) const { return own_[e].meets_others; }
+
  private:
   // Entity e's own pairs: row li of its bit matrix starts at word
   // offset + li * words_per_row; words_per_row = 0 for an entity above the
@@ -42,6 +51,7 @@ class CollisionRules {
   struct OwnBits {
     int first = 0;
     std::size_t offset = 0, words_per_row = 0;
+    bool scan = false, any = false, meets_others = false;
   };
   bool ask_own(const State& state, int e, int i, int j) const;
 

@@ -37,6 +37,7 @@ void ContactCandidates::init(const State& state, double skin) {
   // A reference position is within kMovingFraction skin of its particle, so
   // every partner of a search (radius 2 + skin) is binned within a cell of it.
   grid_.reset(state.moving, kRange + skin * (1.0 + kMovingFraction));
+  nearness_.init(0);
   entries_ = 0;
   terrain_rebuilds_ = moving_rebuilds_ = 0;
 }
@@ -89,15 +90,29 @@ void ContactCandidates::rebuild_row(const State& state, const CollisionRules& ru
   }
   row.clear();
   const bool source = rules.may_hit_moving(static_cast<int>(i));
-  grid_.visit_near(x, [&](std::uint32_t j) {
-    if (j == i) return;
+  auto consider = [&](std::uint32_t j) {
     if (!(sq_dist(x, p + 3 * static_cast<std::size_t>(j)) < r2)) return;
     if (source && rules.moving_pair(state, static_cast<int>(i), static_cast<int>(j))) row.push_back(j);
     // A partner that kept its row takes i now; one rebuilding finds i itself.
     if (!moving_stale_[j] && rules.moving_pair(state, static_cast<int>(j), static_cast<int>(i))) {
       edits.push_back({j, i, true});
     }
-  });
+  };
+  const BlockLayout& layout = rules.layout();
+  const int e = layout.owner[i];
+  const bool scan = rules.scans_own(e);
+  if (scan && rules.has_own(e)) {
+    const Block b = layout.entities[e].block;
+    for (int j = b.first; j < b.first + b.count; ++j) {
+      if (j != static_cast<int>(i)) consider(static_cast<std::uint32_t>(j));
+    }
+  }
+  if (gridded(rules, e)) {
+    grid_.visit_near(x, [&](std::uint32_t j) {
+      if (j == i || (scan && layout.owner[j] == e)) return;  // own pairs: scanned above
+      consider(j);
+    });
+  }
   std::sort(row.begin(), row.end());
 }
 
@@ -107,12 +122,28 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
   const double* p = state.p.data();
   const double limit = kMovingFraction * skin_;
   const double limit2 = limit * limit;
+  const BlockLayout& layout = rules.layout();
+  const int entities = static_cast<int>(layout.entities.size());
+  if (first_) nearness_.init(entities);
+  nearness_.update(state, rules, kRange + skin_, kRange + 2.0 * skin_, pool);
+  // An entity that left the grid is taken out (its rows keep their entries:
+  // extra candidates are harmless and go at the particles' next rebuilds).
+  for (int e = 0; e < entities; ++e) {
+    if (!nearness_.left(e) || !rules.scans_own(e)) continue;
+    const Block b = layout.entities[e].block;
+    for (int i = b.first; i < b.first + b.count; ++i) grid_.remove(static_cast<std::uint32_t>(i));
+  }
   // Which rows are stale: particles in the moving broad phase (they may hit,
-  // or be hit by, a moving particle) that moved kMovingFraction skin.
+  // or be hit by, a moving particle; their entity has own pairs or is in the
+  // grid) that moved kMovingFraction skin, or whose entity joined the grid.
   pool.parallel_for(n, [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
-      const bool involved = rules.may_hit_moving(i) || rules.may_be_hit(i);
-      moving_stale_[i] = involved && (first_ || moved(p + 3 * i, moving_ref_.col(i).data(), limit2));
+      const int e = layout.owner[i];
+      const bool in_grid = gridded(rules, e);
+      const bool involved = (rules.may_hit_moving(i) || rules.may_be_hit(i)) &&
+                            (in_grid || rules.has_own(e));
+      moving_stale_[i] = involved && (first_ || (in_grid && nearness_.entered(e)) ||
+                                      moved(p + 3 * i, moving_ref_.col(i).data(), limit2));
     }
   }, 4096);
   stale_list_.clear();
@@ -125,7 +156,7 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
   // grid is shared), then rebuild their rows in parallel chunks.
   for (const std::uint32_t i : stale_list_) {
     moving_ref_.col(i) = state.p.col(i);
-    grid_.place(i, p + 3 * static_cast<std::size_t>(i));
+    if (gridded(rules, layout.owner[i])) grid_.place(i, p + 3 * static_cast<std::size_t>(i));
   }
   const std::size_t chunks = (stale_list_.size() + kChunk - 1) / kChunk;
   if (edits_.size() < chunks) edits_.resize(chunks);
@@ -165,7 +196,7 @@ std::size_t ContactCandidates::bytes() const {
   for (const auto& r : moving_rows_) b += r.capacity() * sizeof(std::uint32_t) + sizeof(r);
   b += (terrain_stale_.capacity() + stale_list_.capacity()) * sizeof(std::uint32_t) + moving_stale_.capacity();
   for (const auto& e : edits_) b += sizeof(e) + e.capacity() * sizeof(RowEdit);
-  return b + grid_.bytes();
+  return b + grid_.bytes() + nearness_.bytes();
 }
 
 namespace {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "collision_rules.h"
+#include "entity_nearness.h"
 #include "moving_grid.h"
 #include "state.h"
 #include "terrain_grid.h"
@@ -33,6 +34,10 @@ class ContactCandidates {
   ///   kMovingFraction skin and the other at most twice that (both of its
   ///   positions are within kMovingFraction skin of its reference), so the
   ///   pair is still further apart than 2 + skin (1 - 3 kMovingFraction) > 2.
+  ///   Own pairs of a small entity are found by scanning the entity; pairs
+  ///   across entities through the moving grid, which holds only the
+  ///   entities near another (EntityNearness): an entity joining it
+  ///   rebuilds all its rows, one leaving it is taken out.
   void update(const State& state, const CollisionRules& rules, const TerrainGrid& grid,
               ThreadPool& pool);
 
@@ -72,7 +77,11 @@ class ContactCandidates {
   std::vector<std::uint8_t> moving_stale_;   // (moving) scratch: row rebuilt this step
   std::vector<std::uint32_t> stale_list_;    // scratch: the stale moving rows, ascending
   std::vector<std::vector<RowEdit>> edits_;  // scratch: edits per chunk of stale_list_
+  bool gridded(const CollisionRules& rules, int e) const {
+    return !rules.scans_own(e) || nearness_.near(e);
+  }
   MovingGrid grid_;                          // moving particles by reference position
+  EntityNearness nearness_;                  // which entities need the grid
   std::size_t entries_ = 0;  // candidates over all rows, kept current by update()
   std::int64_t terrain_rebuilds_ = 0;
   std::int64_t moving_rebuilds_ = 0;

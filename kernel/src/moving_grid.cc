@@ -69,20 +69,24 @@ std::uint32_t MovingGrid::find_or_add(std::uint64_t key) {
   return slot_cell_[s];
 }
 
+void MovingGrid::remove(std::uint32_t i) {
+  const std::uint32_t old = cell_of_[i];
+  if (old == kNone) return;
+  // Swap-remove: the order inside a cell does not matter (rows are sorted).
+  std::vector<std::uint32_t>& v = cells_[old];
+  const std::uint32_t last = v.back();
+  v[place_in_[i]] = last;
+  place_in_[last] = place_in_[i];
+  v.pop_back();
+  cell_of_[i] = kNone;
+}
+
 void MovingGrid::place(std::uint32_t i, const double* x) {
   std::int64_t c[3];
   cell_coords(x, c);
   const std::uint32_t cell = find_or_add(pack(c[0], c[1], c[2]));
-  const std::uint32_t old = cell_of_[i];
-  if (old == cell) return;
-  if (old != kNone) {
-    // Swap-remove: the order inside a cell does not matter (rows are sorted).
-    std::vector<std::uint32_t>& v = cells_[old];
-    const std::uint32_t last = v.back();
-    v[place_in_[i]] = last;
-    place_in_[last] = place_in_[i];
-    v.pop_back();
-  }
+  if (cell_of_[i] == cell) return;
+  remove(i);
   cell_of_[i] = cell;
   place_in_[i] = static_cast<std::uint32_t>(cells_[cell].size());
   cells_[cell].push_back(i);

@@ -17,6 +17,9 @@ class MovingGrid {
 
   /// Bins particle i at x (inserting it, or moving it from its old cell).
   void place(std::uint32_t i, const double* x);
+  /// Takes particle i out of the grid (nothing if it is not binned).
+  void remove(std::uint32_t i);
+  bool contains(std::uint32_t i) const { return cell_of_[i] != kNone; }
 
   /// Calls f(j) for every binned j in the 27 cells around x's cell: every
   /// particle binned within cell_size of x (in any order).

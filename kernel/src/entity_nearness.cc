@@ -1,0 +1,83 @@
+#include "entity_nearness.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sixmat {
+
+void EntityNearness::init(int entities) {
+  box_.assign(6 * static_cast<std::size_t>(entities), 0.0);
+  near_.assign(entities, 0);
+  was_near_.assign(entities, 0);
+  order_.clear();
+}
+
+void EntityNearness::update(const State& state, const CollisionRules& rules, double enter_gap,
+                            double leave_gap, ThreadPool& pool) {
+  const BlockLayout& layout = rules.layout();
+  const int entities = static_cast<int>(layout.entities.size());
+  const double inf = std::numeric_limits<double>::infinity();
+  pool.parallel_for(entities, [&](int begin, int end) {
+    for (int e = begin; e < end; ++e) {
+      const Block b = layout.entities[e].block;
+      double* box = &box_[6 * static_cast<std::size_t>(e)];
+      for (int a = 0; a < 3; ++a) {
+        box[a] = inf;
+        box[3 + a] = -inf;
+      }
+      bool finite = true;
+      for (int i = b.first; i < b.first + b.count; ++i) {
+        for (int a = 0; a < 3; ++a) {
+          const double x = state.p(a, i);
+          finite = finite && std::isfinite(x);
+          box[a] = std::min(box[a], x);
+          box[3 + a] = std::max(box[3 + a], x);
+        }
+      }
+      // A non-finite position (the step is about to fail) meets everything.
+      if (!finite) {
+        for (int a = 0; a < 3; ++a) {
+          box[a] = -inf;
+          box[3 + a] = inf;
+        }
+      }
+    }
+  }, 64);
+  was_near_.swap(near_);
+  std::fill(near_.begin(), near_.end(), 0);
+  order_.clear();
+  for (int e = 0; e < entities; ++e) {
+    if (rules.meets_others(e)) order_.push_back(e);
+  }
+  // Ties in lo x broken by index: the order is a function of the positions.
+  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+    const double xa = box_[6 * static_cast<std::size_t>(a)], xb = box_[6 * static_cast<std::size_t>(b)];
+    return xa != xb ? xa < xb : a < b;
+  });
+  auto threshold = [&](int e) { return was_near_[e] ? leave_gap : enter_gap; };
+  for (std::size_t k = 0; k < order_.size(); ++k) {
+    const int e = order_[k];
+    const double* be = &box_[6 * static_cast<std::size_t>(e)];
+    for (std::size_t k2 = k + 1; k2 < order_.size(); ++k2) {
+      const int f = order_[k2];
+      const double* bf = &box_[6 * static_cast<std::size_t>(f)];
+      if (bf[0] - be[3] >= leave_gap) break;  // every later box starts further right
+      double gap2 = 0.0;
+      for (int a = 0; a < 3; ++a) {
+        const double g = std::max({0.0, bf[a] - be[3 + a], be[a] - bf[3 + a]});
+        gap2 += g * g;
+      }
+      const double te = threshold(e), tf = threshold(f);
+      if (gap2 < te * te) near_[e] = 1;
+      if (gap2 < tf * tf) near_[f] = 1;
+    }
+  }
+}
+
+std::size_t EntityNearness::bytes() const {
+  return box_.capacity() * sizeof(double) + near_.capacity() + was_near_.capacity() +
+         order_.capacity() * sizeof(int);
+}
+
+}  // namespace sixmat

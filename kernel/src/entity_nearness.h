@@ -1,0 +1,37 @@
+// Which entities are near another one, for the broad phase (issue 8): the
+// bounding box of each entity's current positions, and a sweep along x over
+// the boxes. Only particles of entities near another need the moving grid
+// (pairs across entities); an entity alone keeps its own pairs by scanning
+// itself. Two entities whose boxes are further apart than 2 have no pair
+// within contact range, so any threshold >= 2 is exact; entering below
+// 2 + skin and leaving only above 2 + 2 skin keeps entities from flapping.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "collision_rules.h"
+#include "state.h"
+#include "thread_pool.h"
+
+namespace sixmat {
+
+class EntityNearness {
+ public:
+  void init(int entities);
+  /// Boxes from the current positions, then the flags: near(e) when some
+  /// entity's box is within enter_gap (leave_gap if e was near already).
+  void update(const State& state, const CollisionRules& rules, double enter_gap, double leave_gap,
+              ThreadPool& pool);
+  bool near(int e) const { return near_[e] != 0; }
+  bool entered(int e) const { return near_[e] && !was_near_[e]; }
+  bool left(int e) const { return !near_[e] && was_near_[e]; }
+  std::size_t bytes() const;
+
+ private:
+  std::vector<double> box_;  // (6 x entities) lo x, y, z, hi x, y, z
+  std::vector<std::uint8_t> near_, was_near_;  // (entities)
+  std::vector<int> order_;                     // scratch: entities by lo x
+};
+
+}  // namespace sixmat
