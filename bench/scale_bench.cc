@@ -25,6 +25,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "memory_report.h"
 #include "plugin_library.h"
@@ -116,6 +117,37 @@ std::string bench_name(const CrowdSpec& s, int threads) {
   return std::string(s.name) + "/threads:" + std::to_string(threads);
 }
 
+// Terrain load (issue 8, item 3): read and build a world of one Inchworm on
+// a terrain of about 1e6 particles (its positions, the static grid, the
+// state), median of 3 builds.
+struct LoadTime {
+  const char* label;
+  const char* terrain;  // the [[terrain]] table's keys
+  long long particles = 0;
+  double seconds = NAN;
+};
+LoadTime g_loads[] = {
+    {"flat road 1000 x 1000", "shape = \"flat\"\nsize = [1000, 1000]\n"},
+    {"Rough Road tiled 24 x 23", "shape = \"rough_road\"\ntiles = [24, 23]\n"},
+};
+
+void measure_load_times() {
+  sixmat::PluginRegistry registry(sixmat::PluginRegistry::default_search_path({}));
+  for (LoadTime& l : g_loads) {
+    const std::string text = std::string("[[entity]]\nname = \"worm\"\nplugin = \"inchworm\"\n\n") +
+                             "[[terrain]]\nplugin = \"terrain\"\n" + l.terrain;
+    std::vector<double> t;
+    for (int k = 0; k < 3; ++k) {
+      const auto t0 = Clock::now();
+      const sixmat::WorldDefinition def = sixmat::read_world_text(text, "load_time", registry);
+      auto world = sixmat::build_world(def);
+      t.push_back(seconds_since(t0));
+      l.particles = world->size() - world->moving();
+    }
+    l.seconds = sixmat::bench::median(t);
+  }
+}
+
 void print_summary(const SummaryReporter& rep) {
   std::printf("\n<!-- scale_bench summary: medians of %zu repetitions, wall time -->\n",
               rep.repetitions(bench_name(kCrowds[0], 1)));
@@ -141,6 +173,12 @@ void print_summary(const SummaryReporter& rep) {
                 grouped(rep.median(one, "bytes_per_static")).c_str(), fixed(rep.median(one, "read_s"), 3).c_str(),
                 fixed(rep.median(one, "build_s"), 3).c_str());
   }
+  std::printf("\n| terrain load (one Inchworm on it; read + build, median of 3) | static particles | seconds | "
+              "target | met? |\n|---|---:|---:|---|---|\n");
+  for (const LoadTime& l : g_loads) {
+    std::printf("| %s | %s | %s | < 2 s | %s |\n", l.label, grouped(static_cast<double>(l.particles)).c_str(),
+                fixed(l.seconds, 3).c_str(), met(std::isfinite(l.seconds), l.seconds < 2.0));
+  }
 }
 
 }  // namespace
@@ -155,6 +193,11 @@ int main(int argc, char** argv) {
           ->UseRealTime()
           ->Unit(benchmark::kMillisecond);
     }
+  }
+  try {
+    measure_load_times();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scale_bench: terrain load: %s\n", e.what());
   }
   return sixmat::bench::run_with_summary(argc, argv, "--scale_quick", print_summary);
 }

@@ -4,8 +4,9 @@
 //   2. against terrain size, 10^4 to 10^6 static particles, at a fixed crowd
 //      of 25 Inchworms (1,550 moving particles) in the middle of the road.
 // Worlds are TOML text read through the real plugin loader (as `sixmat run`
-// reads a file), stepped on one thread. Each point is the median of 3 timed
-// runs of the same steps after a warm-up; the table of points goes to stdout.
+// reads a file), stepped on one thread. Each point is the fastest of 5 timed
+// runs of the same number of steps after a warm-up (the machine is shared:
+// the fastest run is the one least disturbed); the points go to stdout.
 //
 //   scale_charts [--out DIR] [--quick]
 //     --out DIR  where scale_moving.png and scale_terrain.png go (default: .)
@@ -62,13 +63,13 @@ Point measure(sixmat::PluginRegistry& registry, const std::string& text, int ste
   world->set_threads(1);
   sixmat::run(*world, std::max(20, steps / 4));  // warm-up: rows built, caches filled
   std::vector<double> t;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 5; ++k) {
     const auto t0 = Clock::now();
     sixmat::run(*world, steps);
     t.push_back(std::chrono::duration<double>(Clock::now() - t0).count() / steps);
   }
   std::sort(t.begin(), t.end());
-  return {world->moving(), world->size() - world->moving(), t[1]};
+  return {world->moving(), world->size() - world->moving(), t[0]};
 }
 
 // A reference through the middle point: cost proportional to x^slope.
@@ -157,7 +158,8 @@ int main(int argc, char** argv) {
     tmeasured.x = tx;
     tmeasured.y = ty;
     tmeasured.mark = sixmat::viz::Mark::LineAndPoints;
-    terrain_plot.series = {tmeasured, reference(tx, ty, 0.0, "flat (slope 0)")};
+    terrain_plot.series = {tmeasured, reference(tx, ty, 0.0, "flat (slope 0)"),
+                           reference(tx, ty, 1.0, "if cost followed terrain size (slope 1)")};
     sixmat::viz::write_line_plot(terrain_plot, out / "scale_terrain.png");
     std::printf("\nwrote %s and %s\n", (out / "scale_moving.png").c_str(), (out / "scale_terrain.png").c_str());
   } catch (const std::exception& e) {
