@@ -34,6 +34,7 @@ void ThreadPool::parallel_for(int n, const std::function<void(int, int)>& fn, in
     fn(0, n);
     return;
   }
+  ++dispatches_;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     job_ = &fn;

@@ -1,6 +1,13 @@
 // A fork-join pool over contiguous index ranges. Each range is a fixed
 // function of (n, threads), and every row is computed alone, so results never
 // depend on the thread count (design.md section 6.9).
+//
+// Workers block on a condition variable between jobs. A spinning pool (an
+// atomic generation counter, workers and caller busy-waiting before they
+// block) was tried for issue 8 and measured 3 to 80 times slower per
+// dispatch than this one on the shared 2-core machine (load 7 to 10): a
+// spinning thread holds a core the other thread of the job needs, while a
+// woken sleeper is scheduled at once. The step keeps dispatches few instead.
 #pragma once
 
 #include <condition_variable>
@@ -26,6 +33,9 @@ class ThreadPool {
   /// fewer parts (thread wake-ups cost more than small loops).
   void parallel_for(int n, const std::function<void(int, int)>& fn, int min_per_thread = 512);
 
+  /// Jobs handed to workers so far (for tests and profiles).
+  long long dispatches() const { return dispatches_; }
+
  private:
   void worker_loop(int index);
 
@@ -38,6 +48,7 @@ class ThreadPool {
   unsigned generation_ = 0;
   int pending_ = 0;
   bool stop_ = false;
+  long long dispatches_ = 0;
 };
 
 }  // namespace sixmat
