@@ -100,11 +100,16 @@ int TerrainGrid::nearest(const Eigen::Vector3d& x) const {
   const Cell c0 = cell_of(x);
   double best = std::numeric_limits<double>::infinity();
   std::int64_t best_k = -1;
+  // sq_dist written out on hoisted coordinates (the same arithmetic): this
+  // loop is most of every Inchworm leg's React.
+  const double xx = x.x(), xy = x.y(), xz = x.z();
   auto consider_cell = [&](int ix, int iy, int iz) {
     const std::size_t c = cell_index(ix, iy, iz);
     for (std::uint32_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
       const std::uint32_t k = ids_[e];
-      const double d2 = sq_dist(k, x);
+      const double* q = p_ + 3 * static_cast<std::size_t>(k);
+      const double dx = q[0] - xx, dy = q[1] - xy, dz = q[2] - xz;
+      const double d2 = dx * dx + dy * dy + dz * dz;
       // best_k < 0: even an overflowed (infinite) distance is a nearest one.
       if (best_k < 0 || d2 < best || (d2 == best && k < best_k)) {
         best = d2;
