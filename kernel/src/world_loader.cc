@@ -45,7 +45,7 @@ void read_method(TomlReader& in, const toml::table& t, SimulationDef& sim) {
       bool known = false;
       for (const char* m : kMethods) known = known || *s == m;
       if (!known) {
-        in.errors().add(in.place(*method_node), "unknown method \"" + *s + "\" (known: " + kMethodList + ")");
+        in.errors().add(in.place(*method_node), "unknown method \"" + shown(*s) + "\" (known: " + kMethodList + ")");
       }
       sim.method = *s;
     }

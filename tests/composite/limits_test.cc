@@ -148,8 +148,8 @@ TEST(Limits, HugeStringIsCutShortInTheMessage) {
   const std::string text = "[simulation]\nmethod = \"" + repeat("x", 4'000'000) + "\"\n";
   const std::string msg = only_error("string.toml", text);
   EXPECT_EQ(msg.rfind("string.toml:2:10: unknown method \"xxxx", 0), 0u) << msg.substr(0, 200);
-  EXPECT_NE(msg.find("... (4000000 bytes)\" (known: paper)"), std::string::npos) << msg.substr(0, 200);
-  EXPECT_LT(msg.size(), 200u);
+  EXPECT_NE(msg.find("... (4000000 bytes)\" (known: paper, substep"), std::string::npos) << msg.substr(0, 200);
+  EXPECT_LT(msg.size(), 240u);
 }
 
 TEST(Limits, HugeArrayIsReadAndRefused) {
