@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "entity_tables.h"
+#include "settings_tables.h"
 #include "toml_values.h"
 
 namespace sixmat {
@@ -16,17 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxNameLength = 128;  // entity, terrain and plugin names
-const char* const kMethods[] = {"paper", "substep", "verlet", "rk4", "implicit", "auto"};
-const char* const kMethodList = "paper, substep, verlet, rk4, implicit, auto";
-
-std::string num_text(double x) {
-  std::ostringstream os;
-  os.precision(15);
-  os << x;
-  return os.str();
-}
 
 bool is_entity_name(const std::string& s) {
   if (s.empty() || s.size() > kMaxNameLength) return false;
@@ -34,126 +25,6 @@ bool is_entity_name(const std::string& s) {
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-')) return false;
   }
   return true;
-}
-
-// method, substeps, step and tolerance (docs/world_format.md [simulation];
-// docs/methods.md). h = T / substeps; `step` is the same thing written as h.
-void read_method(TomlReader& in, const toml::table& t, SimulationDef& sim) {
-  const toml::node* method_node = t.get("method");
-  if (method_node) {
-    if (auto s = in.string(*method_node, "method")) {
-      bool known = false;
-      for (const char* m : kMethods) known = known || *s == m;
-      if (!known) {
-        in.errors().add(in.place(*method_node), "unknown method \"" + shown(*s) + "\" (known: " + kMethodList + ")");
-      }
-      sim.method = *s;
-    }
-  }
-  const bool substepping = sim.method != "paper" && sim.method != "auto";
-  const toml::node* k_node = t.get("substeps");
-  if (k_node) {
-    if (auto x = in.integer(*k_node, "substeps", 1, 1'000'000)) {
-      sim.substeps = static_cast<int>(*x);
-      if (!substepping && *x != 1) {
-        in.errors().add(in.place(*k_node), "'substeps' = " + std::to_string(*x) + " needs method = \"substep\", "
-                        "\"verlet\", \"rk4\" or \"implicit\" (method \"" + sim.method + "\" takes one step per time_step)");
-      }
-    }
-  }
-  if (auto n = t.get("step")) {
-    if (auto h = in.positive(*n, "step", kInf)) {
-      const double ratio = sim.time_step / *h, k = std::round(ratio);
-      if (!substepping) {
-        in.errors().add(in.place(*n), "'step' needs method = \"substep\", \"verlet\", \"rk4\" or \"implicit\" "
-                        "(method \"" + sim.method + "\" steps by time_step itself)");
-      } else if (ratio < 1.0 - 1e-9) {
-        in.errors().add(in.place(*n), "'step' = " + num_text(*h) + " is longer than time_step = " +
-                        num_text(sim.time_step) + ": runs take steps h <= T (h > T: sixmat bench stability)");
-      } else if (std::abs(ratio - k) > 1e-9 * k || k > 1e6) {
-        in.errors().add(in.place(*n), "'step' = " + num_text(*h) + " does not divide time_step = " +
-                        num_text(sim.time_step) + " into whole substeps (time_step / step = " +
-                        num_text(ratio) + ")");
-      } else if (k_node && sim.substeps != static_cast<int>(k)) {
-        in.errors().add(in.place(*n), "'step' = " + num_text(*h) + " means " +
-                        std::to_string(static_cast<long long>(k)) + " substeps but 'substeps' = " +
-                        std::to_string(sim.substeps) + ": give one of them");
-      } else {
-        sim.substeps = static_cast<int>(k);
-      }
-    }
-  }
-  const toml::node* tol_node = t.get("tolerance");
-  if (tol_node) {
-    if (auto x = in.positive(*tol_node, "tolerance", 1e6)) sim.tolerance = *x;
-    if (sim.method != "auto") {
-      in.errors().add(in.place(*tol_node), "'tolerance' is read by method = \"auto\" only (method is \"" +
-                      sim.method + "\")");
-    }
-  } else if (sim.method == "auto" && method_node) {
-    in.errors().add(in.place(*method_node), "method = \"auto\" needs a 'tolerance' (the largest particle "
-                    "deviation allowed against a converged reference, in length units)");
-  }
-}
-
-void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
-  in.reject_unknown(t, {"time_step", "steps", "method", "substeps", "step", "tolerance", "runaway_stretch",
-                        "threads", "skin", "collide_entities"},
-                    "[simulation]");
-  if (auto n = t.get("time_step")) {
-    if (auto x = in.positive(*n, "time_step", kInf)) sim.time_step = *x;
-  }
-  if (auto n = t.get("steps")) {
-    if (auto x = in.integer(*n, "steps", 0, kMaxSteps)) sim.steps = *x;
-  }
-  read_method(in, t, sim);
-  if (auto n = t.get("runaway_stretch")) {
-    if (auto x = in.number(*n, "runaway_stretch", 1.0, 1e12)) sim.runaway_stretch = *x;
-  }
-  if (auto n = t.get("threads")) {
-    if (auto x = in.integer(*n, "threads", 0, 1024)) sim.threads = static_cast<int>(*x);
-  }
-  if (auto n = t.get("skin")) {
-    if (auto x = in.positive(*n, "skin", 100.0)) sim.skin = *x;
-  }
-  if (auto n = t.get("collide_entities")) {
-    if (auto b = in.boolean(*n, "collide_entities")) sim.collide_entities = *b;
-  }
-}
-
-void read_output(TomlReader& in, const toml::table& t, OutputDef& out) {
-  in.reject_unknown(t, {"trajectory", "every", "terrain_every_frame", "image", "view", "image_size",
-                        "animation", "metrics", "plots"},
-                    "[output]");
-  for (auto [key, target] : {std::pair{"image", &out.image}, {"animation", &out.animation},
-                             {"metrics", &out.metrics}, {"plots", &out.plots}}) {
-    if (auto n = t.get(key)) {
-      if (auto s = in.string(*n, key)) *target = *s;
-    }
-  }
-  if (auto n = t.get("view")) {
-    if (auto s = in.string(*n, "view")) {
-      if (*s != "top" && *s != "side" && *s != "three_quarter") {
-        in.errors().add(in.place(*n), "unknown view \"" + shown(*s) + "\" (known: top, side, three_quarter)");
-      }
-      out.view = *s;
-    }
-  }
-  if (auto n = t.get("image_size")) {
-    if (auto xs = in.numbers(*n, "image_size", 2, 16, 8192)) out.image_size = *xs;
-  }
-  if (!out.plots.empty() && out.metrics.empty() && t.get("plots")) {
-    in.errors().add(in.place(*t.get("plots")), "'plots' are drawn from the metrics: set 'metrics' too");
-  }
-  if (auto n = t.get("trajectory")) {
-    if (auto s = in.string(*n, "trajectory")) out.trajectory = *s;
-  }
-  if (auto n = t.get("every")) {
-    if (auto x = in.integer(*n, "every", 1, kMaxSteps)) out.every = *x;
-  }
-  if (auto n = t.get("terrain_every_frame")) {
-    if (auto b = in.boolean(*n, "terrain_every_frame")) out.terrain_every_frame = *b;
-  }
 }
 
 // Keys of [[entity]] / [[terrain]] that the world file itself defines; all

@@ -1,0 +1,17 @@
+// The world file's [simulation] and [output] tables, read into their
+// definitions with every mistake reported at its place (docs/world_format.md).
+#pragma once
+
+#include <toml++/toml.h>
+
+#include "toml_values.h"
+#include "world_loader.h"
+
+namespace sixmat {
+
+/// [simulation]: time step, steps, method and its keys, threads, skin, collisions.
+void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim);
+/// [output]: trajectory, pictures, metrics and plots (paths are checked when a run opens them).
+void read_output(TomlReader& in, const toml::table& t, OutputDef& out);
+
+}  // namespace sixmat
