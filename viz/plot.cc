@@ -57,10 +57,13 @@ std::string tick_label(double v, double step) {
 std::string log_tick_label(double v) {
   char buf[48];
   const double e = std::log10(v);
-  if (std::abs(e) < 4)
+  if (std::abs(e) < 4) {
     std::snprintf(buf, sizeof buf, "%g", v);
-  else
-    std::snprintf(buf, sizeof buf, "%.0e", v);
+    return buf;
+  }
+  // 2e-05 -> 2e-5, 1e+04 -> 1e4: the short form a reader expects on an axis.
+  const int exponent = static_cast<int>(std::floor(e + 1e-9));
+  std::snprintf(buf, sizeof buf, "%ge%d", std::round(v / std::pow(10.0, exponent)), exponent);
   return buf;
 }
 

@@ -44,9 +44,9 @@ std::string run_summary(const World& world, const std::string& world_file,
   const double bond_pairs = static_cast<double>(world.bonds.entries());
   const double contact_pairs = pr.evaluations > 0 ? pr.contact_evaluations / evals : 0.0;
   const double pairs = bond_pairs + contact_pairs;
-  s += fmt("method: %s (h = %g; %.3g evaluations of R, B and C per step)\n",
+  s += fmt("method: %s (h = %g; %.3g evaluation%s of R, B and C per step)\n",
            describe_method(world.settings.method, world.settings.substeps).c_str(),
-           world.settings.time_step / world.settings.substeps, per_step);
+           world.settings.time_step / world.settings.substeps, per_step, per_step == 1.0 ? "" : "s");
   s += fmt("computed: %d moving particles of N = %d (%.2f%%); per evaluation %.0f bond pairs + %.0f contact "
            "candidates = %.0f pairs against N^2 = %.4g (%.4f%%)\n",
            world.moving(), world.size(), 100.0 * world.moving() / n, bond_pairs, contact_pairs, pairs, n * n,
