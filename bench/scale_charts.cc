@@ -86,6 +86,26 @@ sixmat::viz::Series reference(const std::vector<double>& x, const std::vector<do
   return s;
 }
 
+
+// A log-log chart of microseconds per step: the measured points and reference slopes.
+void write_cost_chart(const std::string& title, const std::string& x_label, const std::vector<double>& x,
+                      const std::vector<double>& y, std::vector<sixmat::viz::Series> references,
+                      const std::filesystem::path& file) {
+  sixmat::viz::LinePlot plot;
+  plot.title = title;
+  plot.x_label = x_label;
+  plot.y_label = "microseconds per step";
+  plot.log_x = plot.log_y = true;
+  sixmat::viz::Series measured;
+  measured.name = "measured";
+  measured.x = x;
+  measured.y = y;
+  measured.mark = sixmat::viz::Mark::LineAndPoints;
+  plot.series = {measured};
+  for (auto& r : references) plot.series.push_back(std::move(r));
+  sixmat::viz::write_line_plot(plot, file);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -120,19 +140,10 @@ int main(int argc, char** argv) {
                   1e9 * p.seconds_per_step / p.moving);
       std::fflush(stdout);
     }
-    sixmat::viz::LinePlot moving_plot;
-    moving_plot.title = std::string("Cost per step against moving particles (Inchworm crowds, 1 thread)") +
-                        (quick ? " [quick]" : "");
-    moving_plot.x_label = "moving particles";
-    moving_plot.y_label = "microseconds per step";
-    moving_plot.log_x = moving_plot.log_y = true;
-    sixmat::viz::Series measured;
-    measured.name = "measured";
-    measured.x = mx;
-    measured.y = my;
-    measured.mark = sixmat::viz::Mark::LineAndPoints;
-    moving_plot.series = {measured, reference(mx, my, 1.0, "linear (slope 1)")};
-    sixmat::viz::write_line_plot(moving_plot, out / "scale_moving.png");
+    write_cost_chart(std::string("Cost per step against moving particles (Inchworm crowds, 1 thread)") +
+                         (quick ? " [quick]" : ""),
+                     "moving particles", mx, my, {reference(mx, my, 1.0, "linear (slope 1)")},
+                     out / "scale_moving.png");
 
     const Crowd fixed{5, 5};
     std::vector<std::pair<long long, long long>> roads = {
@@ -147,20 +158,12 @@ int main(int argc, char** argv) {
       std::printf("| %lld | %d | %.1f |\n", p.statics, p.moving, 1e6 * p.seconds_per_step);
       std::fflush(stdout);
     }
-    sixmat::viz::LinePlot terrain_plot;
-    terrain_plot.title = std::string("Cost per step against terrain size (25 Inchworms, 1,550 moving, 1 thread)") +
-                         (quick ? " [quick]" : "");
-    terrain_plot.x_label = "static (terrain) particles";
-    terrain_plot.y_label = "microseconds per step";
-    terrain_plot.log_x = terrain_plot.log_y = true;
-    sixmat::viz::Series tmeasured;
-    tmeasured.name = "measured";
-    tmeasured.x = tx;
-    tmeasured.y = ty;
-    tmeasured.mark = sixmat::viz::Mark::LineAndPoints;
-    terrain_plot.series = {tmeasured, reference(tx, ty, 0.0, "flat (slope 0)"),
-                           reference(tx, ty, 1.0, "if cost followed terrain size (slope 1)")};
-    sixmat::viz::write_line_plot(terrain_plot, out / "scale_terrain.png");
+    write_cost_chart(std::string("Cost per step against terrain size (25 Inchworms, 1,550 moving, 1 thread)") +
+                         (quick ? " [quick]" : ""),
+                     "static (terrain) particles", tx, ty,
+                     {reference(tx, ty, 0.0, "flat (slope 0)"),
+                      reference(tx, ty, 1.0, "if cost followed terrain size (slope 1)")},
+                     out / "scale_terrain.png");
     std::printf("\nwrote %s and %s\n", (out / "scale_moving.png").c_str(), (out / "scale_terrain.png").c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "scale_charts: %s\n", e.what());
