@@ -145,7 +145,7 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
       moving_stale_[i] = involved && (first_ || (in_grid && nearness_.entered(e)) ||
                                       moved(p + 3 * i, moving_ref_.col(i).data(), limit2));
     }
-  }, 4096);
+  }, 1024);
   stale_list_.clear();
   for (int i = 0; i < n; ++i) {
     if (moving_stale_[i]) stale_list_.push_back(static_cast<std::uint32_t>(i));
@@ -169,7 +169,7 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
       const std::size_t last = std::min(stale_list_.size(), (c + 1) * kChunk);
       for (std::size_t k = c * kChunk; k < last; ++k) rebuild_row(state, rules, stale_list_[k], edits);
     }
-  }, 4);
+  }, 1);
   for (const std::uint32_t i : stale_list_) new_entries += moving_rows_[i].size();
   // The edits touch rows that were not rebuilt: each row's set, kept sorted,
   // is the same whatever order the edits come in.

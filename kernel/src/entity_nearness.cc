@@ -43,7 +43,7 @@ void EntityNearness::update(const State& state, const CollisionRules& rules, dou
         }
       }
     }
-  }, 64);
+  }, 8);
   was_near_.swap(near_);
   std::fill(near_.begin(), near_.end(), 0);
   order_.clear();

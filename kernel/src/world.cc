@@ -10,6 +10,11 @@ void World::set_threads(int threads) {
   pool_ = std::make_unique<ThreadPool>(threads);
 }
 
+const RowParts& World::row_parts() {
+  if (row_parts_.parts != pool_->size()) row_parts_.build(layout, bonds, pool_->size());
+  return row_parts_;
+}
+
 std::size_t World::bytes_per_static_particle() const {
   const std::size_t statics = static_cast<std::size_t>(size() - moving());
   if (statics == 0) return 0;

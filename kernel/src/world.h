@@ -13,6 +13,7 @@
 #include "contacts.h"
 #include "method.h"
 #include "profile.h"
+#include "row_parts.h"
 #include "state.h"
 #include "terrain_grid.h"
 #include "thread_pool.h"
@@ -55,6 +56,9 @@ class World {
   World& operator=(const World&) = delete;
 
   ThreadPool& pool() { return *pool_; }
+  /// The moving rows cut into one part per thread (row_parts.h), made on
+  /// first use after the thread count changes.
+  const RowParts& row_parts();
   /// Changes the number of threads (results do not depend on it).
   void set_threads(int threads);
   int moving() const { return state.moving; }
@@ -64,6 +68,7 @@ class World {
 
  private:
   std::unique_ptr<ThreadPool> pool_;
+  RowParts row_parts_;
 };
 
 /// Lays out blocks (entities first, then terrains, each in order of adding),

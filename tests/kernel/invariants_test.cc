@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -443,6 +445,30 @@ TEST(ThreadPool, CoversEveryIndexExactlyOnce) {
           64, [&](int b, int e) { total += e - b; }, 1);
     }
     EXPECT_EQ(total.load(), 2000LL * 64);
+  }
+}
+
+// The hand-over after the spin gave up: jobs that come after the workers
+// (and the caller) fell asleep still run on every thread, and a pool
+// destroyed while its workers sleep ends cleanly.
+TEST(ThreadPool, JobsAfterTheWorkersBlockedStillRunEverywhere) {
+  for (int threads : {2, 3}) {
+    ThreadPool pool(threads);
+    for (int k = 0; k < 20; ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));  // longer than the spin
+      std::vector<std::atomic<int>> part_seen(static_cast<std::size_t>(threads));
+      pool.parallel_for(
+          threads,
+          [&](int b, int e) {
+            // A slow part, so that the caller also waits past its spin now and then.
+            if (b > 0 && k % 5 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            for (int i = b; i < e; ++i) ++part_seen[i];
+          },
+          1);
+      for (int i = 0; i < threads; ++i) EXPECT_EQ(part_seen[i].load(), 1) << "part " << i;
+    }
+    EXPECT_GT(pool.blocked_waits(), 0) << "no thread ever blocked: the test proves nothing";
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
 

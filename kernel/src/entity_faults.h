@@ -1,0 +1,55 @@
+// Plugin hooks (React, Remember) run at the boundary: what a hook throws must
+// not escape a worker thread (that would end the process), and a non-finite
+// value it writes must not reach the state. Both are kept per entity while
+// the hooks run, on any thread, and raised afterwards for the lowest entity,
+// naming plugin, entity, particle and step (issue 9, item 5).
+#pragma once
+
+#include <cmath>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "world.h"
+
+namespace sixmat {
+
+class EntityFaults {
+ public:
+  explicit EntityFaults(int entities) : thrown_(entities), non_finite_(entities, -1) {}
+
+  /// Runs hook(e) for entities [begin, end), keeping what it throws, then
+  /// checks the entity's columns of `out` (while they are in cache).
+  template <class Hook>
+  void run(const BlockLayout& layout, int begin, int end, const Eigen::Matrix3Xd& out, Hook&& hook) {
+    for (int e = begin; e < end; ++e) {
+      try {
+        hook(e);
+      } catch (const std::exception& ex) {
+        thrown_[e] = ex.what();
+        continue;
+      } catch (...) {
+        thrown_[e] = "unknown exception";
+        continue;
+      }
+      const Block b = layout.entities[e].block;
+      for (int i = b.first; i < b.first + b.count; ++i) {
+        if (!std::isfinite(out(0, i)) || !std::isfinite(out(1, i)) || !std::isfinite(out(2, i))) {
+          non_finite_[e] = i;
+          break;
+        }
+      }
+    }
+  }
+
+  /// Throws SimulationError for the lowest entity whose hook threw ("<hook>
+  /// threw: ..."), failing that for the lowest non-finite particle ("<value>
+  /// is not finite"); returns when there was neither.
+  void raise(const World& world, const char* hook, const char* value) const;
+
+ private:
+  std::vector<std::string> thrown_;
+  std::vector<int> non_finite_;
+};
+
+}  // namespace sixmat

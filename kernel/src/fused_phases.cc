@@ -1,0 +1,104 @@
+#include "fused_phases.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include "divergence.h"
+#include "entity_faults.h"
+#include "step.h"
+
+namespace sixmat {
+
+bool integrate_rows(State& st, double t, int begin, int end) {
+  bool finite = true;
+  for (int i = begin; i < end; ++i) {
+    const double d = st.d[i];
+    for (int a = 0; a < 3; ++a) {
+      const double v = ((d * st.v(a, i) + st.bond(a, i)) + st.contact(a, i)) + st.r(a, i);
+      const double p = st.p(a, i) + t * v;
+      st.v_next(a, i) = v;
+      st.p_next(a, i) = p;
+      finite = finite && std::isfinite(p) && std::isfinite(v);
+    }
+  }
+  return finite;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The phases of a part, in the order they run, and the profile's name for each.
+enum Stage { kReact, kRemember, kBonds, kContacts, kIntegrate, kStages };
+constexpr std::array<Phase, kStages> kStagePhase = {Phase::React, Phase::Remember, Phase::Bonds,
+                                                     Phase::Contacts, Phase::Integrate};
+
+// Adds the time since the last lap to a stage (only when active).
+class Laps {
+ public:
+  explicit Laps(bool active) : active_(active) {
+    if (active_) last_ = Clock::now();
+  }
+  void lap(double& seconds) {
+    if (!active_) return;
+    const Clock::time_point now = Clock::now();
+    seconds += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  bool active_;
+  Clock::time_point last_{};
+};
+
+}  // namespace
+
+void run_fused_phases(World& world, const RowParts& parts, bool timed, double weight) {
+  State& st = world.state;
+  const int entities = static_cast<int>(world.layout.entities.size());
+  EntityFaults react(entities), remember(entities);
+  std::vector<std::uint8_t> finite(parts.parts, 1);  // a word per part: no sharing
+  std::array<double, kStages> first_part{};
+  const Clock::time_point start = timed ? Clock::now() : Clock::time_point{};
+  world.pool().parallel_for(parts.parts, [&](int k_begin, int k_end) {
+    for (int k = k_begin; k < k_end; ++k) {
+      Laps laps(timed && k == 0);
+      const int e0 = parts.entity_begin[k], e1 = parts.entity_begin[k + 1];
+      const int r0 = parts.row_begin[k], r1 = parts.row_begin[k + 1];
+      react.run(world.layout, e0, e1, st.r, [&](int e) { react_entity(world, e); });
+      laps.lap(first_part[kReact]);
+      remember.run(world.layout, e0, e1, st.m_next, [&](int e) { remember_entity(world, e); });
+      laps.lap(first_part[kRemember]);
+      gather_bond_positions(world.bonds, st, r0, r1);
+      compute_bond_terms(world.bonds, r0, r1);
+      compute_bond_forces(world.bonds, st, r0, r1, st.bond);
+      laps.lap(first_part[kBonds]);
+      compute_contact_forces(world.contacts, st, r0, r1, st.contact);
+      laps.lap(first_part[kContacts]);
+      finite[k] = integrate_rows(st, world.settings.time_step, r0, r1);
+      laps.lap(first_part[kIntegrate]);
+    }
+  }, 1);
+  if (timed) {
+    // The first part's stages, scaled so that they add up to the job's wall
+    // time (the wait for the slowest part included).
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    double sum = 0.0;
+    for (const double s : first_part) sum += s;
+    const double scale = sum > 0.0 ? weight * wall / sum : 0.0;
+    for (int s = 0; s < kStages; ++s) world.profile.add(kStagePhase[s], scale * first_part[s]);
+  }
+  react.raise(world, "React", "R (from the plugin's React)");
+  if (std::find(finite.begin(), finite.end(), 0) != finite.end()) {
+    for (int i = 0; i < st.moving; ++i) {
+      if (!st.v_next.col(i).allFinite()) fail_diverged(world, i, "velocity is not finite");
+      if (!st.p_next.col(i).allFinite()) fail_diverged(world, i, "position is not finite");
+    }
+  }
+  remember.raise(world, "Remember", "memory (from the plugin's Remember)");
+}
+
+}  // namespace sixmat

@@ -1,0 +1,25 @@
+// The paper step's R, M, B, C and integration as one job per part of the
+// moving rows (row_parts.h): a part runs React and Remember for its entities,
+// then B, C and v', p' for its rows, all from the start-of-step state, so the
+// parts never wait for each other and every core keeps to its own rows.
+#pragma once
+
+#include "row_parts.h"
+#include "world.h"
+
+namespace sixmat {
+
+/// v' = ((d v + B) + C) + R and p' = p + t v' for rows [begin, end), written
+/// component by component so the rounding is the formula's; false when a
+/// result is not finite.
+bool integrate_rows(State& state, double t, int begin, int end);
+
+/// Fills state.r, m_next, bond, contact, v_next and p_next over `parts`
+/// (which must be aligned); the contact candidates must be current. On a
+/// timed step the phases' times, measured in the first part and scaled to
+/// the job's wall time, go to the profile. Throws SimulationError as the
+/// phases run one by one would: React's faults first, then a non-finite
+/// result, then Remember's.
+void run_fused_phases(World& world, const RowParts& parts, bool timed, double weight);
+
+}  // namespace sixmat

@@ -1,0 +1,36 @@
+// The moving rows cut into one contiguous part per thread, at entity
+// boundaries (issue 8). Bonds never cross entities (model.md section 4), so a
+// part's bond terms and forces need only its own rows, and one job per part
+// can run R, M, B, C and the integration of its entities without waiting for
+// the others: every phase of a step touches the same rows on the same core,
+// where a split per phase (each its own job, cut at n k / threads) moved a
+// step's data between the cores' caches and kept 2 threads at 1.1x.
+//
+// Parts are balanced by an estimate of each entity's work (rows and bond
+// entries). Where no cut at entity boundaries comes within kImbalance of an
+// even split (one entity holding most of the world), `aligned` is false and
+// the step falls back to a job per phase cut by rows. Results never depend
+// on the parts: every row is computed alone.
+#pragma once
+
+#include <vector>
+
+#include "blocks.h"
+#include "bonds.h"
+
+namespace sixmat {
+
+struct RowParts {
+  int parts = 0;                  // number of parts (the pool's size); 0 before build
+  bool aligned = false;           // cuts fall on entity boundaries and are balanced
+  std::vector<int> entity_begin;  // (parts + 1) first entity of each part
+  std::vector<int> row_begin;     // (parts + 1) first moving row of each part
+
+  /// Largest part's estimated work over an even share at which cuts at
+  /// entity boundaries are given up.
+  static constexpr double kImbalance = 1.3;
+
+  void build(const BlockLayout& layout, const BondRows& bonds, int parts);
+};
+
+}  // namespace sixmat
