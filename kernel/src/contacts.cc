@@ -10,7 +10,11 @@ namespace {
 constexpr double kRange = 2.0;  // contact range: unit balls overlap below distance 2
 // Stale moving rows are rebuilt in chunks of this many, each with its own edit
 // list, so that the work split never depends on the thread count.
-constexpr std::size_t kChunk = 64;
+constexpr std::size_t kChunk = 16;
+// Rows scanned for stale rows per block (each block lists its own), and stale
+// terrain rows rebuilt per chunk (fixed, like kChunk).
+constexpr int kListBlock = 2048;
+constexpr std::size_t kTerrainChunk = 32;
 
 double sq_dist(const double* a, const double* b) {
   const double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
@@ -30,7 +34,10 @@ void ContactCandidates::init(const State& state, double skin) {
   moving_ref_.setZero(3, state.moving);
   terrain_rows_.assign(state.moving, {});
   moving_rows_.assign(state.moving, {});
-  terrain_stale_.assign(state.moving, 0);
+  terrain_lists_.clear();
+  moving_lists_.clear();
+  terrain_stale_.clear();
+  chunk_delta_.clear();
   moving_stale_.assign(state.moving, 0);
   stale_list_.clear();
   edits_.clear();
@@ -56,25 +63,49 @@ void ContactCandidates::rebuild_terrain(const State& state, const CollisionRules
   const double* p = state.p.data();
   const double radius = kRange + skin_;
   const double limit2 = (0.9 * skin_) * (0.9 * skin_);
-  // Each particle on its own, since terrain does not move. The scratch entry
-  // records the row's old size + 1, for the entry count below.
-  pool.parallel_for(n, [&](int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-      if (!rules.with_terrain(i)) continue;
-      if (!first_ && !moved(p + 3 * i, terrain_ref_.col(i).data(), limit2)) continue;
-      terrain_ref_.col(i) = state.p.col(i);
-      terrain_stale_[i] = static_cast<std::uint32_t>(terrain_rows_[i].size()) + 1;
-      terrain_rows_[i].clear();
-      grid.gather_within(state.p.col(i), radius, terrain_rows_[i]);
+  // Which rows are stale (terrain does not move, so each particle on its
+  // own), listed per block of rows so that the list's order is fixed...
+  const int blocks = (n + kListBlock - 1) / kListBlock;
+  if (static_cast<int>(terrain_lists_.size()) < blocks) terrain_lists_.resize(blocks);
+  pool.parallel_for(blocks, [&](int b0, int b1) {
+    for (int b = b0; b < b1; ++b) {
+      std::vector<std::uint32_t>& list = terrain_lists_[b];
+      list.clear();
+      for (int i = b * kListBlock, last = std::min(n, i + kListBlock); i < last; ++i) {
+        if (!rules.with_terrain(i)) continue;
+        if (first_ || moved(p + 3 * i, terrain_ref_.col(i).data(), limit2)) list.push_back(static_cast<std::uint32_t>(i));
+      }
     }
-  }, 1024);
-  // Serial and cheap (a word per particle).
-  for (int i = 0; i < n; ++i) {
-    if (!terrain_stale_[i]) continue;
-    ++terrain_rebuilds_;
-    entries_ = entries_ + terrain_rows_[i].size() - (terrain_stale_[i] - 1);
-    terrain_stale_[i] = 0;
+  }, 1);
+  terrain_stale_.clear();
+  for (int b = 0; b < blocks; ++b) {
+    terrain_stale_.insert(terrain_stale_.end(), terrain_lists_[b].begin(), terrain_lists_[b].end());
   }
+  if (terrain_stale_.empty()) return;
+  // ...then rebuilt in chunks of the list, which balances the threads
+  // however the stale rows lie (fast entities rebuild often, slow ones rarely).
+  const std::size_t chunks = (terrain_stale_.size() + kTerrainChunk - 1) / kTerrainChunk;
+  chunk_delta_.assign(chunks, 0);
+  pool.parallel_for(static_cast<int>(chunks), [&](int c0, int c1) {
+    for (int c = c0; c < c1; ++c) {
+      std::int64_t delta = 0;
+      const std::size_t last = std::min(terrain_stale_.size(), (c + 1) * kTerrainChunk);
+      for (std::size_t k = c * kTerrainChunk; k < last; ++k) {
+        const std::uint32_t i = terrain_stale_[k];
+        std::vector<std::uint32_t>& row = terrain_rows_[i];
+        delta -= static_cast<std::int64_t>(row.size());
+        terrain_ref_.col(i) = state.p.col(i);
+        row.clear();
+        grid.gather_within(state.p.col(i), radius, row);
+        delta += static_cast<std::int64_t>(row.size());
+      }
+      chunk_delta_[c] = delta;
+    }
+  }, 1);
+  terrain_rebuilds_ += static_cast<std::int64_t>(terrain_stale_.size());
+  std::int64_t delta = 0;
+  for (const std::int64_t d : chunk_delta_) delta += d;
+  entries_ = static_cast<std::size_t>(static_cast<std::int64_t>(entries_) + delta);
 }
 
 void ContactCandidates::rebuild_row(const State& state, const CollisionRules& rules, std::uint32_t i,
@@ -136,19 +167,33 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
   // Which rows are stale: particles in the moving broad phase (they may hit,
   // or be hit by, a moving particle; their entity has own pairs or is in the
   // grid) that moved kMovingFraction skin, or whose entity joined the grid.
-  pool.parallel_for(n, [&](int begin, int end) {
-    for (int i = begin; i < end; ++i) {
-      const int e = layout.owner[i];
-      const bool in_grid = gridded(rules, e);
-      const bool involved = (rules.may_hit_moving(i) || rules.may_be_hit(i)) &&
-                            (in_grid || rules.has_own(e));
-      moving_stale_[i] = involved && (first_ || (in_grid && nearness_.entered(e)) ||
-                                      moved(p + 3 * i, moving_ref_.col(i).data(), limit2));
+  // Listed per block of rows (as in rebuild_terrain); what depends on the
+  // entity only is looked up once per entity.
+  const int blocks = (n + kListBlock - 1) / kListBlock;
+  if (static_cast<int>(moving_lists_.size()) < blocks) moving_lists_.resize(blocks);
+  pool.parallel_for(blocks, [&](int b0, int b1) {
+    for (int b = b0; b < b1; ++b) {
+      std::vector<std::uint32_t>& list = moving_lists_[b];
+      list.clear();
+      int e = -1;
+      bool in_grid = false, own = false, entered = false;
+      for (int i = b * kListBlock, last = std::min(n, i + kListBlock); i < last; ++i) {
+        if (layout.owner[i] != e) {
+          e = layout.owner[i];
+          in_grid = gridded(rules, e);
+          own = rules.has_own(e);
+          entered = in_grid && nearness_.entered(e);
+        }
+        const bool involved = (rules.may_hit_moving(i) || rules.may_be_hit(i)) && (in_grid || own);
+        const bool stale = involved && (first_ || entered || moved(p + 3 * i, moving_ref_.col(i).data(), limit2));
+        moving_stale_[i] = stale;
+        if (stale) list.push_back(static_cast<std::uint32_t>(i));
+      }
     }
-  }, 1024);
+  }, 1);
   stale_list_.clear();
-  for (int i = 0; i < n; ++i) {
-    if (moving_stale_[i]) stale_list_.push_back(static_cast<std::uint32_t>(i));
+  for (int b = 0; b < blocks; ++b) {
+    stale_list_.insert(stale_list_.end(), moving_lists_[b].begin(), moving_lists_[b].end());
   }
   if (stale_list_.empty()) return;
   moving_rebuilds_ += static_cast<std::int64_t>(stale_list_.size());
@@ -195,6 +240,10 @@ std::size_t ContactCandidates::bytes() const {
   for (const auto& r : terrain_rows_) b += r.capacity() * sizeof(std::uint32_t) + sizeof(r);
   for (const auto& r : moving_rows_) b += r.capacity() * sizeof(std::uint32_t) + sizeof(r);
   b += (terrain_stale_.capacity() + stale_list_.capacity()) * sizeof(std::uint32_t) + moving_stale_.capacity();
+  for (const auto* lists : {&terrain_lists_, &moving_lists_}) {
+    for (const auto& l : *lists) b += sizeof(l) + l.capacity() * sizeof(std::uint32_t);
+  }
+  b += chunk_delta_.capacity() * sizeof(std::int64_t);
   for (const auto& e : edits_) b += sizeof(e) + e.capacity() * sizeof(RowEdit);
   return b + grid_.bytes() + nearness_.bytes();
 }

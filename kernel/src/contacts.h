@@ -73,8 +73,11 @@ class ContactCandidates {
   Eigen::Matrix3Xd moving_ref_;   // (3 x moving) position when each moving row was rebuilt
   std::vector<std::vector<std::uint32_t>> terrain_rows_;  // (moving) ascending global j
   std::vector<std::vector<std::uint32_t>> moving_rows_;   // (moving) ascending global j
-  std::vector<std::uint32_t> terrain_stale_; // (moving) scratch: 1 + old size of a row rebuilt now
+  std::vector<std::vector<std::uint32_t>> terrain_lists_;  // scratch: stale terrain rows per block of rows
+  std::vector<std::uint32_t> terrain_stale_;  // scratch: the stale terrain rows, ascending
+  std::vector<std::int64_t> chunk_delta_;     // scratch: change in entries per chunk of terrain_stale_
   std::vector<std::uint8_t> moving_stale_;   // (moving) scratch: row rebuilt this step
+  std::vector<std::vector<std::uint32_t>> moving_lists_;  // scratch: stale moving rows per block of rows
   std::vector<std::uint32_t> stale_list_;    // scratch: the stale moving rows, ascending
   std::vector<std::vector<RowEdit>> edits_;  // scratch: edits per chunk of stale_list_
   bool gridded(const CollisionRules& rules, int e) const {

@@ -46,15 +46,25 @@ void EntityNearness::update(const State& state, const CollisionRules& rules, dou
   }, 8);
   was_near_.swap(near_);
   std::fill(near_.begin(), near_.end(), 0);
-  order_.clear();
-  for (int e = 0; e < entities; ++e) {
-    if (rules.meets_others(e)) order_.push_back(e);
-  }
   // Ties in lo x broken by index: the order is a function of the positions.
-  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+  // Boxes move little from step to step, so last step's order is sorted
+  // again by insertion (near linear on a nearly sorted list; std::sort of
+  // 1,100 entities was a third of this update in crowd_1000).
+  auto before = [&](int a, int b) {
     const double xa = box_[6 * static_cast<std::size_t>(a)], xb = box_[6 * static_cast<std::size_t>(b)];
     return xa != xb ? xa < xb : a < b;
-  });
+  };
+  if (order_.empty()) {
+    for (int e = 0; e < entities; ++e) {
+      if (rules.meets_others(e)) order_.push_back(e);
+    }
+  }
+  for (std::size_t k = 1; k < order_.size(); ++k) {
+    const int e = order_[k];
+    std::size_t j = k;
+    for (; j > 0 && before(e, order_[j - 1]); --j) order_[j] = order_[j - 1];
+    order_[j] = e;
+  }
   auto threshold = [&](int e) { return was_near_[e] ? leave_gap : enter_gap; };
   for (std::size_t k = 0; k < order_.size(); ++k) {
     const int e = order_[k];

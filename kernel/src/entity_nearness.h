@@ -31,7 +31,7 @@ class EntityNearness {
  private:
   std::vector<double> box_;  // (6 x entities) lo x, y, z, hi x, y, z
   std::vector<std::uint8_t> near_, was_near_;  // (entities)
-  std::vector<int> order_;                     // scratch: entities by lo x
+  std::vector<int> order_;                     // entities that meet others, by lo x (kept between updates)
 };
 
 }  // namespace sixmat

@@ -62,9 +62,11 @@ void run_fused_phases(World& world, const RowParts& parts, bool timed, double we
   EntityFaults react(entities), remember(entities);
   std::vector<std::uint8_t> finite(parts.parts, 1);  // a word per part: no sharing
   std::array<double, kStages> first_part{};
+  std::vector<double> part_seconds(timed ? parts.parts : 0, 0.0);
   const Clock::time_point start = timed ? Clock::now() : Clock::time_point{};
   world.pool().parallel_for(parts.parts, [&](int k_begin, int k_end) {
     for (int k = k_begin; k < k_end; ++k) {
+      const Clock::time_point part_start = timed ? Clock::now() : Clock::time_point{};
       Laps laps(timed && k == 0);
       const int e0 = parts.entity_begin[k], e1 = parts.entity_begin[k + 1];
       const int r0 = parts.row_begin[k], r1 = parts.row_begin[k + 1];
@@ -80,6 +82,7 @@ void run_fused_phases(World& world, const RowParts& parts, bool timed, double we
       laps.lap(first_part[kContacts]);
       finite[k] = integrate_rows(st, world.settings.time_step, r0, r1);
       laps.lap(first_part[kIntegrate]);
+      if (timed) part_seconds[k] = std::chrono::duration<double>(Clock::now() - part_start).count();
     }
   }, 1);
   if (timed) {
@@ -91,6 +94,8 @@ void run_fused_phases(World& world, const RowParts& parts, bool timed, double we
     const double scale = sum > 0.0 ? weight * wall / sum : 0.0;
     for (int s = 0; s < kStages; ++s) world.profile.add(kStagePhase[s], scale * first_part[s]);
   }
+  // Before anything can throw: the parts' times steer the next cuts.
+  if (timed) world.rebalance_row_parts(part_seconds);
   react.raise(world, "React", "R (from the plugin's React)");
   if (std::find(finite.begin(), finite.end(), 0) != finite.end()) {
     for (int i = 0; i < st.moving; ++i) {

@@ -13,16 +13,31 @@ constexpr double kRowWork = 8.0;
 void RowParts::build(const BlockLayout& layout, const BondRows& bonds, int part_count) {
   parts = std::max(1, part_count);
   const int entities = static_cast<int>(layout.entities.size());
-  std::vector<double> work(static_cast<std::size_t>(entities) + 1, 0.0);  // prefix sums
+  work_.assign(entities, 0.0);
   for (int e = 0; e < entities; ++e) {
     const Block b = layout.entities[e].block;
     double w = kRowWork * b.count;
     if (bonds.row_start.size() > static_cast<std::size_t>(b.first + b.count)) {
       w += bonds.row_start[b.first + b.count] - bonds.row_start[b.first];
     }
-    work[e + 1] = work[e] + w;
+    work_[e] = w;
   }
-  const double total = work[entities];
+  cut(layout);
+  double total = 0.0, largest = 0.0;
+  for (const double w : work_) total += w;
+  for (int k = 0; k < parts; ++k) {
+    double w = 0.0;
+    for (int e = entity_begin[k]; e < entity_begin[k + 1]; ++e) w += work_[e];
+    largest = std::max(largest, w);
+  }
+  aligned = parts == 1 || total == 0.0 || largest <= kImbalance * total / parts;
+}
+
+void RowParts::cut(const BlockLayout& layout) {
+  const int entities = static_cast<int>(work_.size());
+  std::vector<double> prefix(static_cast<std::size_t>(entities) + 1, 0.0);
+  for (int e = 0; e < entities; ++e) prefix[e + 1] = prefix[e] + work_[e];
+  const double total = prefix[entities];
   entity_begin.assign(parts + 1, entities);
   row_begin.assign(parts + 1, layout.moving);
   entity_begin[0] = 0;
@@ -31,15 +46,31 @@ void RowParts::build(const BlockLayout& layout, const BondRows& bonds, int part_
   for (int k = 1; k < parts; ++k) {
     const double goal = total * k / parts;
     const int lo = entity_begin[k - 1];
-    int cut = static_cast<int>(std::lower_bound(work.begin() + lo, work.end(), goal) - work.begin());
-    if (cut > lo && goal - work[cut - 1] < work[std::min(cut, entities)] - goal) --cut;
-    cut = std::clamp(cut, lo, entities);
-    entity_begin[k] = cut;
-    row_begin[k] = cut < entities ? layout.entities[cut].block.first : layout.moving;
+    int c = static_cast<int>(std::lower_bound(prefix.begin() + lo, prefix.end(), goal) - prefix.begin());
+    c = std::min(c, entities);
+    if (c > lo && goal - prefix[c - 1] < prefix[c] - goal) --c;
+    entity_begin[k] = c;
+    row_begin[k] = c < entities ? layout.entities[c].block.first : layout.moving;
   }
-  double largest = 0.0;
-  for (int k = 0; k < parts; ++k) largest = std::max(largest, work[entity_begin[k + 1]] - work[entity_begin[k]]);
-  aligned = parts == 1 || total == 0.0 || largest <= kImbalance * total / parts;
+}
+
+void RowParts::rebalance(const BlockLayout& layout, const std::vector<double>& seconds) {
+  if (parts < 2 || !aligned || static_cast<int>(seconds.size()) != parts) return;
+  std::vector<double> part_work(parts, 0.0);
+  double total_work = 0.0, total_seconds = 0.0;
+  for (int k = 0; k < parts; ++k) {
+    for (int e = entity_begin[k]; e < entity_begin[k + 1]; ++e) part_work[k] += work_[e];
+    if (part_work[k] <= 0.0 || !(seconds[k] > 0.0)) return;  // nothing to learn from
+    total_work += part_work[k];
+    total_seconds += seconds[k];
+  }
+  const double mean_rate = total_seconds / total_work;
+  for (int k = 0; k < parts; ++k) {
+    const double ratio = std::clamp(seconds[k] / part_work[k] / mean_rate, 1.0 / kMaxCorrection, kMaxCorrection);
+    const double factor = 1.0 + kCorrectionWeight * (ratio - 1.0);
+    for (int e = entity_begin[k]; e < entity_begin[k + 1]; ++e) work_[e] *= factor;
+  }
+  cut(layout);
 }
 
 }  // namespace sixmat

@@ -6,11 +6,13 @@
 // where a split per phase (each its own job, cut at n k / threads) moved a
 // step's data between the cores' caches and kept 2 threads at 1.1x.
 //
-// Parts are balanced by an estimate of each entity's work (rows and bond
-// entries). Where no cut at entity boundaries comes within kImbalance of an
+// Parts are balanced by an estimate of each entity's work, first from its
+// rows and bond entries, then corrected by the parts' measured times
+// (rebalance): in crowd_1000 the estimate left one part a third slower than
+// the other. Where no cut at entity boundaries comes within kImbalance of an
 // even split (one entity holding most of the world), `aligned` is false and
 // the step falls back to a job per phase cut by rows. Results never depend
-// on the parts: every row is computed alone.
+// on the parts (every row is computed alone), only the speed does.
 #pragma once
 
 #include <vector>
@@ -30,7 +32,20 @@ struct RowParts {
   /// entity boundaries are given up.
   static constexpr double kImbalance = 1.3;
 
+  /// Estimates each entity's work and cuts the rows into `parts`.
   void build(const BlockLayout& layout, const BondRows& bonds, int parts);
+  /// Moves the cuts towards equal times: each entity's estimate is scaled
+  /// (by at most kMaxCorrection, and only part of the way: the machine is
+  /// noisy) by how much slower or faster than the average its part ran
+  /// per unit of estimate. `seconds` holds each part's time; `aligned` stays.
+  void rebalance(const BlockLayout& layout, const std::vector<double>& seconds);
+
+  static constexpr double kMaxCorrection = 1.5;
+  static constexpr double kCorrectionWeight = 0.3;
+
+ private:
+  void cut(const BlockLayout& layout);
+  std::vector<double> work_;  // (entities) estimated work of each entity
 };
 
 }  // namespace sixmat

@@ -59,6 +59,10 @@ class World {
   /// The moving rows cut into one part per thread (row_parts.h), made on
   /// first use after the thread count changes.
   const RowParts& row_parts();
+  /// Moves the parts' cuts towards equal times (RowParts::rebalance).
+  void rebalance_row_parts(const std::vector<double>& part_seconds) {
+    row_parts_.rebalance(layout, part_seconds);
+  }
   /// Changes the number of threads (results do not depend on it).
   void set_threads(int threads);
   int moving() const { return state.moving; }
