@@ -29,6 +29,9 @@ sixmat::LoadLimits small_limits() {
   l.entities = 16;
   l.moving_particles = 2048;
   l.static_particles = 10000;  // roller_flat.toml has 41 x 201; Rough Road 1800
+  // Each substep is a full evaluation: the fuzzer's first hang was
+  // time_step = 8401 with step = 0.025 (336,040 rk4 substeps per step).
+  l.substeps = 64;
   return l;
 }
 

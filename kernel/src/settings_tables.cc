@@ -22,7 +22,7 @@ std::string num_text(double x) {
 
 // method, substeps, step and tolerance (docs/world_format.md [simulation];
 // docs/methods.md). h = T / substeps; `step` is the same thing written as h.
-void read_method(TomlReader& in, const toml::table& t, SimulationDef& sim) {
+void read_method(TomlReader& in, const toml::table& t, SimulationDef& sim, long long max_substeps) {
   const toml::node* method_node = t.get("method");
   if (method_node) {
     if (auto s = in.string(*method_node, "method")) {
@@ -38,7 +38,7 @@ void read_method(TomlReader& in, const toml::table& t, SimulationDef& sim) {
   const bool substepping = sim.method != "paper" && sim.method != "auto";
   const toml::node* k_node = t.get("substeps");
   if (k_node) {
-    if (auto x = in.integer(*k_node, "substeps", 1, 1'000'000)) {
+    if (auto x = in.integer(*k_node, "substeps", 1, max_substeps)) {
       sim.substeps = static_cast<int>(*x);
       if (!substepping && *x != 1) {
         in.errors().add(in.place(*k_node), "'substeps' = " + std::to_string(*x) +
@@ -61,7 +61,12 @@ void read_method(TomlReader& in, const toml::table& t, SimulationDef& sim) {
                         "'step' = " + num_text(*h) +
                             " is longer than time_step = " + num_text(sim.time_step) +
                             ": runs take steps h <= T (h > T: sixmat bench stability)");
-      } else if (std::abs(ratio - k) > 1e-9 * k || k > 1e6) {
+      } else if (ratio > static_cast<double>(max_substeps) + 0.5) {
+        in.errors().add(in.place(*n),
+                        "'step' = " + num_text(*h) + " makes time_step / step = " + num_text(ratio) +
+                            " substeps per time step; at most " + std::to_string(max_substeps) +
+                            " (each costs a full evaluation of R, B and C)");
+      } else if (std::abs(ratio - k) > 1e-9 * k) {
         in.errors().add(in.place(*n),
                         "'step' = " + num_text(*h) +
                             " does not divide time_step = " + num_text(sim.time_step) +
@@ -93,7 +98,7 @@ void read_method(TomlReader& in, const toml::table& t, SimulationDef& sim) {
 
 }  // namespace
 
-void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
+void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim, long long max_substeps) {
   in.reject_unknown(t,
                     {"time_step", "steps", "method", "substeps", "step", "tolerance",
                      "runaway_stretch", "threads", "skin", "collide_entities"},
@@ -104,7 +109,7 @@ void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim) {
   if (auto n = t.get("steps")) {
     if (auto x = in.integer(*n, "steps", 0, kMaxSteps)) sim.steps = *x;
   }
-  read_method(in, t, sim);
+  read_method(in, t, sim, max_substeps);
   if (auto n = t.get("runaway_stretch")) {
     if (auto x = in.number(*n, "runaway_stretch", 1.0, 1e12)) sim.runaway_stretch = *x;
   }

@@ -9,8 +9,9 @@
 
 namespace sixmat {
 
-/// [simulation]: time step, steps, method and its keys, threads, skin, collisions.
-void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim);
+/// [simulation]: time step, steps, method and its keys, threads, skin,
+/// collisions; substeps beyond `max_substeps` are refused.
+void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim, long long max_substeps);
 /// [output]: trajectory, pictures, metrics and plots (paths are checked when a run opens them).
 void read_output(TomlReader& in, const toml::table& t, OutputDef& out);
 

@@ -28,12 +28,18 @@ inline constexpr int kMaxValueNesting = 64;
 inline constexpr long long kMaxEntities = 1'000'000;
 /// Most static (terrain) particles, summed over the terrains.
 inline constexpr long long kMaxStaticParticles = 200'000'000;
+/// Most integration substeps per time step (`substeps`, or time_step / step).
+/// A step's work grows with them: the fuzzer found time_step = 8401 with
+/// step = 0.025 (336,040 rk4 substeps, minutes per step). The accuracy
+/// benches' references use 64; 10^4 leaves room for convergence studies.
+inline constexpr long long kMaxSubsteps = 10'000;
 
 struct LoadLimits {
   std::size_t world_bytes = kMaxWorldBytes;
   long long entities = kMaxEntities;
   long long moving_particles = kMaxMovingParticles;
   long long static_particles = kMaxStaticParticles;
+  long long substeps = kMaxSubsteps;
 };
 
 /// Looks at the raw text before toml++ does: refuses a file over

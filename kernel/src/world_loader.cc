@@ -182,7 +182,7 @@ WorldDefinition read_world_text(const std::string& text, const std::string& sour
   TomlReader in(source_name, errors);
   in.reject_unknown(root, {"simulation", "entity", "terrain", "output"}, "the world file");
   if (auto n = root.get("simulation")) {
-    if (auto t = n->as_table()) read_simulation(in, *t, def.simulation);
+    if (auto t = n->as_table()) read_simulation(in, *t, def.simulation, limits.substeps);
     else errors.add(in.place(*n), "'simulation' must be a table: write [simulation]");
   }
   if (auto n = root.get("entity")) {

@@ -87,6 +87,26 @@ TEST(Limits, HugeStepCount) {
   expect_refused("bad_steps_huge.toml", "3:9", {"'steps' = 1000000000000000000 is out of range"});
 }
 
+// The fuzzer's hang (build/fuzz/artifacts/timeout-4b54a85f...): a step
+// dividing a long time step into 336,040 substeps.
+TEST(Limits, StepMakingTooManySubsteps) {
+  expect_refused("bad_step_too_many_substeps.toml", "6:8",
+                 {"'step' = 0.025 makes time_step / step = 336040 substeps per time step; at most 10000"});
+}
+
+TEST(Limits, TooManySubsteps) {
+  expect_refused("bad_substeps_too_many.toml", "4:12", {"'substeps' = 20000 is out of range", "10000"});
+}
+
+// The limit still lets a convergence study take h = T / 10^4.
+TEST(Limits, TenThousandSubstepsAreAllowed) {
+  PluginRegistry registry = registry_for_tests();
+  const WorldDefinition def = read_world_text(
+      "[simulation]\nmethod = \"verlet\"\nstep = 0.000001\n[[entity]]\nname = \"worm\"\nplugin = \"inchworm\"\n",
+      "ten_thousand.toml", registry);
+  EXPECT_EQ(def.simulation.substeps, 10000);
+}
+
 TEST(Limits, KeyOfSixtyFiveParts) {
   expect_refused("bad_key_too_deep.toml", "4:2", {"a dotted key with more than 64 parts"});
 }
