@@ -108,7 +108,9 @@ set(SIXMAT_LIMIT_FILES
   "bad_static_total|13:1|more than 200000000 static particles ('terrain_1' has 199996164)"
   "bad_key_too_deep|4:2|a dotted key with more than 64 parts"
   "bad_nesting_too_deep|5:76|more than 64 arrays or inline tables open at once"
-  "bad_plugin_name_too_long|4:10|... (200 bytes)\" is longer than 128 characters")
+  "bad_plugin_name_too_long|4:10|... (200 bytes)\" is longer than 128 characters"
+  "bad_step_too_many_substeps|6:8|makes time_step / step = 336040 substeps per time step"
+  "bad_substeps_too_many|4:12|'substeps' = 20000 is out of range")
 foreach(entry IN LISTS SIXMAT_LIMIT_FILES)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 stem)
