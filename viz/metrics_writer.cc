@@ -5,6 +5,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "entity_faults.h"
 namespace sixmat::viz {
 
 double max_bond_stretch(const World& world, int e) {
@@ -55,8 +56,12 @@ MetricsWriter::MetricsWriter(const std::filesystem::path& file, const World& wor
               "progress", "lateral", "max_bond_stretch"};
   for (const EntitySlot& slot : world.layout.entities) {
     std::vector<int> map;
-    for (int k = 0; k < slot.entity->observable_count(); ++k) {
-      const std::string name = slot.entity->observable_name(k);
+    const int count = output_hook(world, slot, "observable_count", [&] { return slot.entity->observable_count(); });
+    for (int k = 0; k < count; ++k) {
+      const std::string name = output_hook(world, slot, "observable_name", [&] {
+        const char* n = slot.entity->observable_name(k);
+        return std::string(n ? n : "");
+      });
       int c = -1;
       for (std::size_t j = 0; j < observables_.size(); ++j) {
         if (observables_[j] == name) c = static_cast<int>(j);
@@ -120,7 +125,7 @@ void MetricsWriter::write(const World& world) {
     if (e < obs_column_.size()) {
       for (std::size_t k = 0; k < obs_column_[e].size(); ++k) {
         std::string v;
-        append_number(v, slot.entity->observable(static_cast<int>(k)));
+        append_number(v, checked_observable(world, slot, static_cast<int>(k)));
         obs[obs_column_[e][k]] = v;
       }
     }

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "entity_faults.h"
 #include "trajectory_writer.h"
 
 namespace sixmat::viz {
@@ -46,8 +47,8 @@ Scene scene_of_world(const World& world, const std::string& title, std::vector<T
     s.species[g] = last_id;
   }
   for (const EntitySlot& e : world.layout.entities) {
-    const int count = e.entity->overlay_count();
-    for (int k = 0; k < count; ++k) s.overlays.push_back(e.entity->overlay(k));
+    const int count = output_hook(world, e, "overlay_count", [&] { return e.entity->overlay_count(); });
+    for (int k = 0; k < count; ++k) s.overlays.push_back(checked_overlay(world, e, k));
   }
   s.tracks = std::move(tracks);
   s.title = title;

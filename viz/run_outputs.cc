@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "entity_faults.h"
 #include "metrics_plots.h"
 
 namespace sixmat::viz {
@@ -64,7 +65,8 @@ void RunRecorder::record_frame(const World& world) {
   f.step = world.step_count;
   f.moving = world.state.p.leftCols(world.moving());
   for (const EntitySlot& e : world.layout.entities) {
-    for (int k = 0; k < e.entity->overlay_count(); ++k) f.overlays.push_back(e.entity->overlay(k));
+    const int count = output_hook(world, e, "overlay_count", [&] { return e.entity->overlay_count(); });
+    for (int k = 0; k < count; ++k) f.overlays.push_back(checked_overlay(world, e, k));
   }
   for (const auto& t : track_points_) f.track_length.push_back(t.size());
   frames_.push_back(std::move(f));

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "cli.h"
+#include "entity_faults.h"
 #include "metrics_plots.h"
 #include "run_outputs.h"
 #include "step.h"
@@ -147,7 +148,8 @@ class OverlayFromWorld {
     evaluate_reactions(w);
     std::vector<OverlayLine> out;
     for (const EntitySlot& e : w.layout.entities) {
-      for (int k = 0; k < e.entity->overlay_count(); ++k) out.push_back(e.entity->overlay(k));
+      const int count = output_hook(w, e, "overlay_count", [&] { return e.entity->overlay_count(); });
+      for (int k = 0; k < count; ++k) out.push_back(checked_overlay(w, e, k));
     }
     return out;
   }

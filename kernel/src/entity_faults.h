@@ -2,7 +2,8 @@
 // not escape a worker thread (that would end the process), and a non-finite
 // value it writes must not reach the state. Both are kept per entity while
 // the hooks run, on any thread, and raised afterwards for the lowest entity,
-// naming plugin, entity, particle and step (issue 9, item 5).
+// naming plugin, entity, particle and step (issue 9, item 5). The output
+// hooks (observable, overlay) are called through output_hook.
 #pragma once
 
 #include <cmath>
@@ -51,5 +52,30 @@ class EntityFaults {
   std::vector<std::string> thrown_;
   std::vector<int> non_finite_;
 };
+
+/// Throws SimulationError "step N: entity '<name>' (plugin <p>): <what>".
+[[noreturn]] void throw_output_fault(const World& world, const EntitySlot& slot, const std::string& what);
+
+/// Calls an output hook of an entity (observable, overlay: what writers ask
+/// for between steps) as hook(). What it throws becomes a SimulationError
+/// "step N: entity '<name>' (plugin <p>): <what> threw: ..." (N the steps
+/// taken), so that a run stops with the plugin named, its outputs whole.
+template <class Hook>
+auto output_hook(const World& world, const EntitySlot& slot, const std::string& what, Hook&& hook)
+    -> decltype(hook()) {
+  try {
+    return hook();
+  } catch (const std::exception& e) {
+    throw_output_fault(world, slot, what + " threw: " + e.what());
+  } catch (...) {
+    throw_output_fault(world, slot, what + " threw: unknown exception");
+  }
+}
+
+/// The observable k of an entity through output_hook; a non-finite value
+/// stops the run the same way (a CSV must not hold a silent NaN).
+double checked_observable(const World& world, const EntitySlot& slot, int k);
+/// The overlay k of an entity through output_hook.
+OverlayLine checked_overlay(const World& world, const EntitySlot& slot, int k);
 
 }  // namespace sixmat

@@ -257,7 +257,10 @@ set(SIXMAT_FAULTS
   "throw_create|2|create refused to work"
   "throw_initial|2|entity 'bad' (plugin faulty): initial_state threw: no initial state today"
   "nan_initial|2|entity 'bad' (plugin faulty) particle 2: initial position is not finite"
-  "bad_damping|2|entity 'bad' (plugin faulty) particle 2: damping 1.500000 is not in [0, 1]")
+  "bad_damping|2|entity 'bad' (plugin faulty) particle 2: damping 1.500000 is not in [0, 1]"
+  "throw_observable|1|step 0: entity 'bad' (plugin faulty): observable 'load' threw: observable broke"
+  "nan_observable|1|step 0: entity 'bad' (plugin faulty): observable 'load' is not finite"
+  "throw_overlay|1|step 10: entity 'bad' (plugin faulty): overlay 0 threw: overlay broke")
 foreach(entry IN LISTS SIXMAT_FAULTS)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 fault)

@@ -12,6 +12,9 @@
 //   throw_initial   initial_state throws
 //   nan_initial     the initial position of `particle` is NaN
 //   bad_damping     the damping of `particle` is 1.5 (v would grow without bound)
+//   throw_observable  its one observable ("load") throws when a metrics row asks for it
+//   nan_observable    its one observable is NaN
+//   throw_overlay     its one overlay line throws when a picture asks for it
 // Built twice (tests/composite/CMakeLists.txt): version 1.0.0 and 2.0.0, so a
 // checkpoint written with one can be offered to the other.
 #include <cmath>
@@ -36,7 +39,7 @@ constexpr int kCount = 4;
 constexpr ParamSpec kParams[] = {
     {"fault", ParamType::String, 0, "none", 0, 0,
      "none|nan_react|nan_remember|overflow_react|throw_react|throw_remember|throw_create|"
-     "throw_initial|nan_initial|bad_damping",
+     "throw_initial|nan_initial|bad_damping|throw_observable|nan_observable|throw_overlay",
      nullptr, 0, "", "how to misbehave"},
     {"at_step", ParamType::Integer, 3, "", 1, 1e9, "", nullptr, 0, "steps",
      "the step (1 = the first) at which React or Remember misbehaves"},
@@ -86,6 +89,17 @@ class Faulty final : public Entity {
       m_next(1, particle_) = std::numeric_limits<double>::quiet_NaN();
     }
   }
+
+ int observable_count() const override {
+    return fault_ == "throw_observable" || fault_ == "nan_observable" ? 1 : 0;
+  }
+  const char* observable_name(int /*k*/) const override { return "load"; }
+  double observable(int /*k*/) const override {
+    if (fault_ == "throw_observable") throw std::runtime_error("observable broke");
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  int overlay_count() const override { return fault_ == "throw_overlay" ? 1 : 0; }
+  OverlayLine overlay(int /*k*/) const override { throw std::runtime_error("overlay broke"); }
 
  private:
   std::string fault_;
