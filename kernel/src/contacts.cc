@@ -13,7 +13,7 @@ constexpr double kRange = 2.0;  // contact range: unit balls overlap below dista
 constexpr std::size_t kChunk = 16;
 // Rows scanned for stale rows per block (each block lists its own), and stale
 // terrain rows rebuilt per chunk (fixed, like kChunk).
-constexpr int kListBlock = 2048;
+constexpr int kListBlock = 512;
 constexpr std::size_t kTerrainChunk = 32;
 
 double sq_dist(const double* a, const double* b) {
