@@ -21,6 +21,24 @@ double sq_dist(const double* a, const double* b) {
   return dx * dx + dy * dy + dz * dz;
 }
 
+// Lists the rows [0, n) that `pick(first, last, list)` puts into the list of
+// their block of kListBlock rows, blocks in parallel, then joins the lists in
+// block order into `out`: ascending, whatever the thread count.
+template <class Pick>
+void list_rows(ThreadPool& pool, int n, std::vector<std::vector<std::uint32_t>>& lists,
+               std::vector<std::uint32_t>& out, Pick&& pick) {
+  const int blocks = (n + kListBlock - 1) / kListBlock;
+  if (static_cast<int>(lists.size()) < blocks) lists.resize(blocks);
+  pool.parallel_for(blocks, [&](int b0, int b1) {
+    for (int b = b0; b < b1; ++b) {
+      lists[b].clear();
+      pick(b * kListBlock, std::min(n, (b + 1) * kListBlock), lists[b]);
+    }
+  }, 1);
+  out.clear();
+  for (int b = 0; b < blocks; ++b) out.insert(out.end(), lists[b].begin(), lists[b].end());
+}
+
 // True when x has moved at least sqrt(limit2) from ref, or is not finite: the
 // comparison is written so that NaN counts as moved.
 bool moved(const double* x, const double* ref, double limit2) { return !(sq_dist(x, ref) <= limit2); }
@@ -65,22 +83,12 @@ void ContactCandidates::rebuild_terrain(const State& state, const CollisionRules
   const double limit2 = (0.9 * skin_) * (0.9 * skin_);
   // Which rows are stale (terrain does not move, so each particle on its
   // own), listed per block of rows so that the list's order is fixed...
-  const int blocks = (n + kListBlock - 1) / kListBlock;
-  if (static_cast<int>(terrain_lists_.size()) < blocks) terrain_lists_.resize(blocks);
-  pool.parallel_for(blocks, [&](int b0, int b1) {
-    for (int b = b0; b < b1; ++b) {
-      std::vector<std::uint32_t>& list = terrain_lists_[b];
-      list.clear();
-      for (int i = b * kListBlock, last = std::min(n, i + kListBlock); i < last; ++i) {
-        if (!rules.with_terrain(i)) continue;
-        if (first_ || moved(p + 3 * i, terrain_ref_.col(i).data(), limit2)) list.push_back(static_cast<std::uint32_t>(i));
-      }
+  list_rows(pool, n, terrain_lists_, terrain_stale_, [&](int first, int last, std::vector<std::uint32_t>& list) {
+    for (int i = first; i < last; ++i) {
+      if (!rules.with_terrain(i)) continue;
+      if (first_ || moved(p + 3 * i, terrain_ref_.col(i).data(), limit2)) list.push_back(static_cast<std::uint32_t>(i));
     }
-  }, 1);
-  terrain_stale_.clear();
-  for (int b = 0; b < blocks; ++b) {
-    terrain_stale_.insert(terrain_stale_.end(), terrain_lists_[b].begin(), terrain_lists_[b].end());
-  }
+  });
   if (terrain_stale_.empty()) return;
   // ...then rebuilt in chunks of the list, which balances the threads
   // however the stale rows lie (fast entities rebuild often, slow ones rarely).
@@ -169,32 +177,22 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
   // grid) that moved kMovingFraction skin, or whose entity joined the grid.
   // Listed per block of rows (as in rebuild_terrain); what depends on the
   // entity only is looked up once per entity.
-  const int blocks = (n + kListBlock - 1) / kListBlock;
-  if (static_cast<int>(moving_lists_.size()) < blocks) moving_lists_.resize(blocks);
-  pool.parallel_for(blocks, [&](int b0, int b1) {
-    for (int b = b0; b < b1; ++b) {
-      std::vector<std::uint32_t>& list = moving_lists_[b];
-      list.clear();
-      int e = -1;
-      bool in_grid = false, own = false, entered = false;
-      for (int i = b * kListBlock, last = std::min(n, i + kListBlock); i < last; ++i) {
-        if (layout.owner[i] != e) {
-          e = layout.owner[i];
-          in_grid = gridded(rules, e);
-          own = rules.has_own(e);
-          entered = in_grid && nearness_.entered(e);
-        }
-        const bool involved = (rules.may_hit_moving(i) || rules.may_be_hit(i)) && (in_grid || own);
-        const bool stale = involved && (first_ || entered || moved(p + 3 * i, moving_ref_.col(i).data(), limit2));
-        moving_stale_[i] = stale;
-        if (stale) list.push_back(static_cast<std::uint32_t>(i));
+  list_rows(pool, n, moving_lists_, stale_list_, [&](int first, int last, std::vector<std::uint32_t>& list) {
+    int e = -1;
+    bool in_grid = false, own = false, entered = false;
+    for (int i = first; i < last; ++i) {
+      if (layout.owner[i] != e) {
+        e = layout.owner[i];
+        in_grid = gridded(rules, e);
+        own = rules.has_own(e);
+        entered = in_grid && nearness_.entered(e);
       }
+      const bool involved = (rules.may_hit_moving(i) || rules.may_be_hit(i)) && (in_grid || own);
+      const bool stale = involved && (first_ || entered || moved(p + 3 * i, moving_ref_.col(i).data(), limit2));
+      moving_stale_[i] = stale;
+      if (stale) list.push_back(static_cast<std::uint32_t>(i));
     }
-  }, 1);
-  stale_list_.clear();
-  for (int b = 0; b < blocks; ++b) {
-    stale_list_.insert(stale_list_.end(), moving_lists_[b].begin(), moving_lists_[b].end());
-  }
+  });
   if (stale_list_.empty()) return;
   moving_rebuilds_ += static_cast<std::int64_t>(stale_list_.size());
   // Re-bin the stale particles at their new reference positions (serial: the
