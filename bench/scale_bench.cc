@@ -14,6 +14,13 @@
 // thread ratio, the targets, the memory per moving and per static particle,
 // and how long reading and building each world took (the terrain load).
 //
+// The machine's two cores are not equally fast: a tenant sharing a physical
+// core with one of them slows that one's memory access by a third, and
+// which core it is changes within minutes. So the one-thread figure is also
+// measured pinned to each core (crowd_X/threads:1/cpu:K, one world each),
+// and the two-thread rate is compared with the mean of those: the rate one
+// thread gets on a core chosen at random, measured in the same minutes.
+//
 // Flags: Google Benchmark's, and --scale_quick (crowd_100 only: a smoke run).
 
 #include <benchmark/benchmark.h>
@@ -26,6 +33,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <sched.h>
 
 #include "memory_report.h"
 #include "plugin_library.h"
@@ -73,9 +82,47 @@ struct Crowd {
   double read_seconds = 0.0, build_seconds = 0.0;
 };
 
-Crowd& cached_crowd(const CrowdSpec& spec, int threads) {
+// The CPUs this process may run on, at most kMaxPinnedCpus of them.
+constexpr int kMaxPinnedCpus = 4;
+std::vector<int> allowed_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cpus;
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
+  for (int c = 0; c < CPU_SETSIZE && static_cast<int>(cpus.size()) < kMaxPinnedCpus; ++c) {
+    if (CPU_ISSET(c, &set)) cpus.push_back(c);
+  }
+  return cpus;
+}
+
+// Pins the calling thread to one CPU for its lifetime, then restores its mask.
+class PinnedTo {
+ public:
+  explicit PinnedTo(int cpu) {
+    pinned_ = cpu >= 0 && sched_getaffinity(0, sizeof old_, &old_) == 0;
+    if (!pinned_) return;
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(cpu, &one);
+    pinned_ = sched_setaffinity(0, sizeof one, &one) == 0;
+  }
+  ~PinnedTo() {
+    if (pinned_) sched_setaffinity(0, sizeof old_, &old_);
+  }
+  PinnedTo(const PinnedTo&) = delete;
+  PinnedTo& operator=(const PinnedTo&) = delete;
+  bool ok() const { return pinned_; }
+
+ private:
+  cpu_set_t old_;
+  bool pinned_ = false;
+};
+
+// cpu < 0: not pinned. Each (scene, threads, cpu) has its own world.
+Crowd& cached_crowd(const CrowdSpec& spec, int threads, int cpu) {
   static std::map<std::string, std::unique_ptr<Crowd>> cache;
-  std::unique_ptr<Crowd>& c = cache[std::string(spec.name) + "/" + std::to_string(threads)];
+  std::unique_ptr<Crowd>& c =
+      cache[std::string(spec.name) + "/" + std::to_string(threads) + "/" + std::to_string(cpu)];
   if (c) return *c;
   c = std::make_unique<Crowd>();
   c->registry = std::make_unique<sixmat::PluginRegistry>(sixmat::PluginRegistry::default_search_path({}));
@@ -91,16 +138,23 @@ Crowd& cached_crowd(const CrowdSpec& spec, int threads) {
   return *c;
 }
 
-void bm_crowd(benchmark::State& bs, const CrowdSpec* spec, int threads) {
+void bm_crowd(benchmark::State& bs, const CrowdSpec* spec, int threads, int cpu) {
   Crowd* c = nullptr;
   try {
-    c = &cached_crowd(*spec, threads);
+    c = &cached_crowd(*spec, threads, cpu);  // unpinned: a pool's workers take the caller's mask
   } catch (const std::exception& e) {
     bs.SkipWithError(e.what());
     return;
   }
   World& w = *c->world;
-  for (auto _ : bs) sixmat::step(w);
+  {
+    const PinnedTo pin(cpu);
+    if (cpu >= 0 && !pin.ok()) {
+      bs.SkipWithError("could not pin to the CPU");
+      return;
+    }
+    for (auto _ : bs) sixmat::step(w);
+  }
   const double moving = w.moving(), statics = w.size() - w.moving();
   bs.counters["moving_steps_per_s"] =
       benchmark::Counter(moving * static_cast<double>(bs.iterations()), benchmark::Counter::kIsRate);
@@ -113,8 +167,9 @@ void bm_crowd(benchmark::State& bs, const CrowdSpec* spec, int threads) {
   bs.counters["build_s"] = c->build_seconds;
 }
 
-std::string bench_name(const CrowdSpec& s, int threads) {
-  return std::string(s.name) + "/threads:" + std::to_string(threads);
+std::string bench_name(const CrowdSpec& s, int threads, int cpu = -1) {
+  return std::string(s.name) + "/threads:" + std::to_string(threads) +
+         (cpu >= 0 ? "/cpu:" + std::to_string(cpu) : "");
 }
 
 // Terrain load (issue 8, item 3): read and build a world of one Inchworm on
@@ -165,6 +220,28 @@ void print_summary(const SummaryReporter& rep) {
                 has_target ? met(std::isfinite(r1), r1 >= s.target) : "-", fixed(r2 / 1e6, 2).c_str(),
                 fixed(ratio, 2).c_str(), kSpeedupTarget, met(std::isfinite(ratio), ratio >= kSpeedupTarget));
   }
+  const std::vector<int> cpus = allowed_cpus();
+  if (cpus.size() >= 2) {
+    std::printf("\n| world |");
+    for (const int cpu : cpus) std::printf(" 1 thread on CPU %d |", cpu);
+    std::printf(" mean of the cores | 2 threads | 2 / mean | target | met? |\n|---|");
+    for (std::size_t k = 0; k < cpus.size(); ++k) std::printf("---:|");
+    std::printf("---:|---:|---:|---|---|\n");
+    for (const CrowdSpec& s : kCrowds) {
+      double sum = 0.0;
+      std::printf("| %s |", s.name);
+      for (const int cpu : cpus) {
+        const double r = rep.median(bench_name(s, 1, cpu), "moving_steps_per_s");
+        sum += r;
+        std::printf(" %s |", fixed(r / 1e6, 2).c_str());
+      }
+      const double mean = sum / static_cast<double>(cpus.size());
+      const double r2 = rep.median(bench_name(s, 2), "moving_steps_per_s");
+      std::printf(" %s | %s | %s | >= %.1fx | %s |\n", fixed(mean / 1e6, 2).c_str(), fixed(r2 / 1e6, 2).c_str(),
+                  fixed(r2 / mean, 2).c_str(), kSpeedupTarget,
+                  met(std::isfinite(r2 / mean), r2 / mean >= kSpeedupTarget));
+    }
+  }
   std::printf("\n| world | bytes per moving particle | bytes per static particle | read (s) | build (s) |\n");
   std::printf("|---|---:|---:|---:|---:|\n");
   for (const CrowdSpec& s : kCrowds) {
@@ -185,14 +262,20 @@ void print_summary(const SummaryReporter& rep) {
 
 int main(int argc, char** argv) {
   const bool quick = sixmat::bench::has_flag(argc, argv, "--scale_quick");
+  const std::vector<int> cpus = allowed_cpus();
   for (const CrowdSpec& s : kCrowds) {
     if (quick && std::string(s.name) != "crowd_100") continue;
-    for (int threads : {1, 2}) {
-      benchmark::RegisterBenchmark(bench_name(s, threads).c_str(), bm_crowd, &s, threads)
+    auto add = [&](int threads, int cpu) {
+      benchmark::RegisterBenchmark(bench_name(s, threads, cpu).c_str(), bm_crowd, &s, threads, cpu)
           ->Iterations(s.steps)
           ->UseRealTime()
           ->Unit(benchmark::kMillisecond);
+    };
+    add(1, -1);
+    if (cpus.size() >= 2) {
+      for (const int cpu : cpus) add(1, cpu);
     }
+    add(2, -1);
   }
   try {
     measure_load_times();

@@ -71,6 +71,8 @@ void CollisionRules::build(const State& state, const BlockLayout& layout, bool c
     const Block blk = layout.entities[e].block;
     for (int i = 0; i < blk.count; ++i) may_be_hit_[blk.global(i)] = 1;
   }
+  meets_moving_.assign(n, 0);
+  for (int i = 0; i < n; ++i) meets_moving_[i] = may_hit_moving_[i] || may_be_hit_[i];
 }
 
 bool CollisionRules::ask_own(const State& state, int e, int i, int j) const {
@@ -80,7 +82,8 @@ bool CollisionRules::ask_own(const State& state, int e, int i, int j) const {
 }
 
 std::size_t CollisionRules::bytes() const {
-  return (terrain_.capacity() + other_.capacity() + may_hit_moving_.capacity() + may_be_hit_.capacity()) +
+  return (terrain_.capacity() + other_.capacity() + may_hit_moving_.capacity() + may_be_hit_.capacity() +
+          meets_moving_.capacity()) +
          own_.capacity() * sizeof(OwnBits) + bits_.capacity() * sizeof(std::uint64_t);
 }
 

@@ -33,6 +33,10 @@ class CollisionRules {
   /// True when some moving particle can collide with i (c_ji = 1 for some j).
   bool may_be_hit(int i) const { return may_be_hit_[i] != 0; }
   bool any_may_hit_moving() const { return any_moving_; }
+  /// The filters as arrays over the moving rows, for passes over all of them:
+  /// with_terrain, and may_hit_moving || may_be_hit (0 or 1 each).
+  const std::uint8_t* with_terrain_rows() const { return terrain_.data(); }
+  const std::uint8_t* meets_moving_rows() const { return meets_moving_.data(); }
   std::size_t bytes() const;
 
   const BlockLayout& layout() const { return *layout_; }
@@ -61,6 +65,7 @@ class CollisionRules {
   std::vector<std::uint8_t> other_;           // (moving) filter: other entities, world setting applied
   std::vector<std::uint8_t> may_hit_moving_;  // (moving) other_ or some own pair
   std::vector<std::uint8_t> may_be_hit_;      // (moving) some moving i has c_ij = 1 with this j
+  std::vector<std::uint8_t> meets_moving_;    // (moving) may_hit_moving_ or may_be_hit_
   std::vector<OwnBits> own_;                  // (entities)
   std::vector<std::uint64_t> bits_;           // the entities' own-pair bit matrices
   bool any_moving_ = false;

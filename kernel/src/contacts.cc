@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace sixmat {
 
@@ -11,32 +12,15 @@ constexpr double kRange = 2.0;  // contact range: unit balls overlap below dista
 // Stale moving rows are rebuilt in chunks of this many, each with its own edit
 // list, so that the work split never depends on the thread count.
 constexpr std::size_t kChunk = 16;
-// Rows scanned for stale rows per block (each block lists its own), and stale
-// terrain rows rebuilt per chunk (fixed, like kChunk).
-constexpr int kListBlock = 512;
+// Rows per block of the pass over the positions (each block lists its own
+// findings, joined in block order), and stale terrain rows rebuilt per chunk
+// (fixed, like kChunk).
+constexpr int kScanBlock = 512;
 constexpr std::size_t kTerrainChunk = 32;
 
 double sq_dist(const double* a, const double* b) {
   const double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
   return dx * dx + dy * dy + dz * dz;
-}
-
-// Lists the rows [0, n) that `pick(first, last, list)` puts into the list of
-// their block of kListBlock rows, blocks in parallel, then joins the lists in
-// block order into `out`: ascending, whatever the thread count.
-template <class Pick>
-void list_rows(ThreadPool& pool, int n, std::vector<std::vector<std::uint32_t>>& lists,
-               std::vector<std::uint32_t>& out, Pick&& pick) {
-  const int blocks = (n + kListBlock - 1) / kListBlock;
-  if (static_cast<int>(lists.size()) < blocks) lists.resize(blocks);
-  pool.parallel_for(blocks, [&](int b0, int b1) {
-    for (int b = b0; b < b1; ++b) {
-      lists[b].clear();
-      pick(b * kListBlock, std::min(n, (b + 1) * kListBlock), lists[b]);
-    }
-  }, 1);
-  out.clear();
-  for (int b = 0; b < blocks; ++b) out.insert(out.end(), lists[b].begin(), lists[b].end());
 }
 
 // True when x has moved at least sqrt(limit2) from ref, or is not finite: the
@@ -52,12 +36,13 @@ void ContactCandidates::init(const State& state, double skin) {
   moving_ref_.setZero(3, state.moving);
   terrain_rows_.assign(state.moving, {});
   moving_rows_.assign(state.moving, {});
-  terrain_lists_.clear();
-  moving_lists_.clear();
+  scans_.clear();
   terrain_stale_.clear();
   chunk_delta_.clear();
   moving_stale_.assign(state.moving, 0);
   stale_list_.clear();
+  moved_.clear();
+  entered_rows_.clear();
   edits_.clear();
   // A reference position is within kMovingFraction skin of its particle, so
   // every partner of a search (radius 2 + skin) is binned within a cell of it.
@@ -69,47 +54,120 @@ void ContactCandidates::init(const State& state, double skin) {
 
 void ContactCandidates::update(const State& state, const CollisionRules& rules,
                                const TerrainGrid& grid, ThreadPool& pool) {
-  rebuild_terrain(state, rules, grid, pool);
-  if (rules.any_may_hit_moving()) rebuild_moving(state, rules, pool);
+  const bool terrain = grid.count() > 0, moving = rules.any_may_hit_moving();
+  if (first_ && moving) nearness_.init(static_cast<int>(rules.layout().entities.size()));
+  scan_rows(state, rules, terrain, moving, pool);
+  if (terrain) rebuild_terrain(state, grid, pool);
+  if (moving) rebuild_moving(state, rules, pool);
   first_ = false;
 }
 
-void ContactCandidates::rebuild_terrain(const State& state, const CollisionRules& rules,
-                                        const TerrainGrid& grid, ThreadPool& pool) {
-  if (grid.count() == 0) return;
+// One pass over the positions finds, per block of rows, what the rebuilds
+// need: the stale terrain rows, the rows that moved far enough for their
+// moving row, and the block's piece of each entity's box. (Three passes, one
+// per question, cost a quarter of crowd_100's step.) Blocks are claimed by
+// whichever thread is free; their findings are joined in block order.
+void ContactCandidates::scan_rows(const State& state, const CollisionRules& rules, bool terrain,
+                                  bool moving, ThreadPool& pool) {
   const int n = state.moving;
   const double* p = state.p.data();
-  const double radius = kRange + skin_;
-  const double limit2 = (0.9 * skin_) * (0.9 * skin_);
-  // Which rows are stale (terrain does not move, so each particle on its
-  // own), listed per block of rows so that the list's order is fixed...
-  list_rows(pool, n, terrain_lists_, terrain_stale_, [&](int first, int last, std::vector<std::uint32_t>& list) {
-    for (int i = first; i < last; ++i) {
-      if (!rules.with_terrain(i)) continue;
-      if (first_ || moved(p + 3 * i, terrain_ref_.col(i).data(), limit2)) list.push_back(static_cast<std::uint32_t>(i));
+  const double terrain_limit2 = (0.9 * skin_) * (0.9 * skin_);
+  const double moving_limit = kMovingFraction * skin_;
+  const double moving_limit2 = moving_limit * moving_limit;
+  const BlockLayout& layout = rules.layout();
+  const int blocks = (n + kScanBlock - 1) / kScanBlock;
+  if (static_cast<int>(scans_.size()) < blocks) scans_.resize(blocks);
+  const bool first = first_;
+  const int* owner = layout.owner.data();
+  const std::uint8_t* with_terrain = rules.with_terrain_rows();
+  const std::uint8_t* meets_moving = rules.meets_moving_rows();
+  const double* terrain_ref = terrain_ref_.data();
+  const double* moving_ref = moving_ref_.data();
+  pool.parallel_items(blocks, [&](int blk) {
+    RowScan& scan = scans_[blk];
+    const int begin = blk * kScanBlock, end = std::min(n, begin + kScanBlock);
+    // Lists written by index, a row kept by adding its test (no branch on
+    // the test: which rows moved is not predictable).
+    scan.terrain.resize(static_cast<std::size_t>(end - begin));
+    scan.moved.resize(static_cast<std::size_t>(end - begin));
+    scan.boxes.clear();
+    std::uint32_t* terrain_list = scan.terrain.data();
+    std::uint32_t* moved_list = scan.moved.data();
+    std::size_t terrain_count = 0, moved_count = 0;
+    // Entity by entity (what depends on the entity is looked up once).
+    for (int i0 = begin; i0 < end;) {
+      const int e = owner[i0];
+      int i1 = i0 + 1;
+      while (i1 < end && owner[i1] == e) ++i1;
+      if (moving && rules.meets_others(e)) {  // boxes only for entities in the sweep
+        BoxPiece piece{e, {p[3 * i0], p[3 * i0 + 1], p[3 * i0 + 2]}, {p[3 * i0], p[3 * i0 + 1], p[3 * i0 + 2]}, true};
+        bool finite = true;
+        for (int i = i0; i < i1; ++i) {
+          for (int a = 0; a < 3; ++a) {
+            const double x = p[3 * static_cast<std::size_t>(i) + a];
+            finite = finite && std::isfinite(x);
+            piece.lo[a] = std::min(piece.lo[a], x);
+            piece.hi[a] = std::max(piece.hi[a], x);
+          }
+        }
+        piece.finite = finite;
+        scan.boxes.push_back(piece);
+      }
+      if (terrain) {
+        for (int i = i0; i < i1; ++i) {
+          const std::size_t c = 3 * static_cast<std::size_t>(i);
+          terrain_list[terrain_count] = static_cast<std::uint32_t>(i);
+          terrain_count += (with_terrain[i] != 0) & (first | moved(p + c, terrain_ref + c, terrain_limit2));
+        }
+      }
+      // Rows only of entities in the moving broad phase last step (own pairs,
+      // or in the grid; near() is still last step's): one that joins it now
+      // rebuilds all its rows.
+      if (moving && (first || rules.has_own(e) || gridded(rules, e))) {
+        for (int i = i0; i < i1; ++i) {
+          const std::size_t c = 3 * static_cast<std::size_t>(i);
+          moved_list[moved_count] = static_cast<std::uint32_t>(i);
+          moved_count += (meets_moving[i] != 0) & (first | moved(p + c, moving_ref + c, moving_limit2));
+        }
+      }
+      i0 = i1;
     }
+    scan.terrain.resize(terrain_count);
+    scan.moved.resize(moved_count);
   });
+  terrain_stale_.clear();
+  moved_.clear();
+  if (moving) nearness_.clear_boxes();
+  for (int blk = 0; blk < blocks; ++blk) {
+    const RowScan& scan = scans_[blk];
+    terrain_stale_.insert(terrain_stale_.end(), scan.terrain.begin(), scan.terrain.end());
+    moved_.insert(moved_.end(), scan.moved.begin(), scan.moved.end());
+    for (const BoxPiece& b : scan.boxes) nearness_.widen(b.entity, b.lo, b.hi, b.finite);
+  }
+}
+
+void ContactCandidates::rebuild_terrain(const State& state, const TerrainGrid& grid, ThreadPool& pool) {
+  const double radius = kRange + skin_;
   if (terrain_stale_.empty()) return;
-  // ...then rebuilt in chunks of the list, which balances the threads
-  // however the stale rows lie (fast entities rebuild often, slow ones rarely).
+  // The stale rows (scan_rows) are rebuilt in chunks of the list, which
+  // balances the threads however the stale rows lie (fast entities rebuild
+  // often, slow ones rarely).
   const std::size_t chunks = (terrain_stale_.size() + kTerrainChunk - 1) / kTerrainChunk;
   chunk_delta_.assign(chunks, 0);
-  pool.parallel_for(static_cast<int>(chunks), [&](int c0, int c1) {
-    for (int c = c0; c < c1; ++c) {
-      std::int64_t delta = 0;
-      const std::size_t last = std::min(terrain_stale_.size(), (c + 1) * kTerrainChunk);
-      for (std::size_t k = c * kTerrainChunk; k < last; ++k) {
-        const std::uint32_t i = terrain_stale_[k];
-        std::vector<std::uint32_t>& row = terrain_rows_[i];
-        delta -= static_cast<std::int64_t>(row.size());
-        terrain_ref_.col(i) = state.p.col(i);
-        row.clear();
-        grid.gather_within(state.p.col(i), radius, row);
-        delta += static_cast<std::int64_t>(row.size());
-      }
-      chunk_delta_[c] = delta;
+  pool.parallel_items(static_cast<int>(chunks), [&](int c) {
+    std::int64_t delta = 0;
+    const std::size_t last = std::min(terrain_stale_.size(), (c + 1) * kTerrainChunk);
+    for (std::size_t k = c * kTerrainChunk; k < last; ++k) {
+      const std::uint32_t i = terrain_stale_[k];
+      std::vector<std::uint32_t>& row = terrain_rows_[i];
+      delta -= static_cast<std::int64_t>(row.size());
+      terrain_ref_.col(i) = state.p.col(i);
+      row.clear();
+      grid.gather_within(state.p.col(i), radius, row);
+      delta += static_cast<std::int64_t>(row.size());
     }
-  }, 1);
+    chunk_delta_[c] = delta;
+  });
   terrain_rebuilds_ += static_cast<std::int64_t>(terrain_stale_.size());
   std::int64_t delta = 0;
   for (const std::int64_t d : chunk_delta_) delta += d;
@@ -157,42 +215,38 @@ void ContactCandidates::rebuild_row(const State& state, const CollisionRules& ru
 
 void ContactCandidates::rebuild_moving(const State& state, const CollisionRules& rules,
                                        ThreadPool& pool) {
-  const int n = state.moving;
   const double* p = state.p.data();
-  const double limit = kMovingFraction * skin_;
-  const double limit2 = limit * limit;
   const BlockLayout& layout = rules.layout();
   const int entities = static_cast<int>(layout.entities.size());
-  if (first_) nearness_.init(entities);
-  nearness_.update(state, rules, kRange + skin_, kRange + 2.0 * skin_, pool);
+  nearness_.sweep(rules, kRange + skin_, kRange + 2.0 * skin_);
   // An entity that left the grid is taken out (its rows keep their entries:
   // extra candidates are harmless and go at the particles' next rebuilds).
+  // One that joined it rebuilds every row in the moving broad phase.
+  entered_rows_.clear();
   for (int e = 0; e < entities; ++e) {
-    if (!nearness_.left(e) || !rules.scans_own(e)) continue;
     const Block b = layout.entities[e].block;
-    for (int i = b.first; i < b.first + b.count; ++i) grid_.remove(static_cast<std::uint32_t>(i));
-  }
-  // Which rows are stale: particles in the moving broad phase (they may hit,
-  // or be hit by, a moving particle; their entity has own pairs or is in the
-  // grid) that moved kMovingFraction skin, or whose entity joined the grid.
-  // Listed per block of rows (as in rebuild_terrain); what depends on the
-  // entity only is looked up once per entity.
-  list_rows(pool, n, moving_lists_, stale_list_, [&](int first, int last, std::vector<std::uint32_t>& list) {
-    int e = -1;
-    bool in_grid = false, own = false, entered = false;
-    for (int i = first; i < last; ++i) {
-      if (layout.owner[i] != e) {
-        e = layout.owner[i];
-        in_grid = gridded(rules, e);
-        own = rules.has_own(e);
-        entered = in_grid && nearness_.entered(e);
-      }
-      const bool involved = (rules.may_hit_moving(i) || rules.may_be_hit(i)) && (in_grid || own);
-      const bool stale = involved && (first_ || entered || moved(p + 3 * i, moving_ref_.col(i).data(), limit2));
-      moving_stale_[i] = stale;
-      if (stale) list.push_back(static_cast<std::uint32_t>(i));
+    if (nearness_.left(e) && rules.scans_own(e)) {
+      for (int i = b.first; i < b.first + b.count; ++i) grid_.remove(static_cast<std::uint32_t>(i));
     }
-  });
+    if (!first_ && gridded(rules, e) && nearness_.entered(e)) {
+      for (int i = b.first; i < b.first + b.count; ++i) {
+        if (rules.may_hit_moving(i) || rules.may_be_hit(i)) entered_rows_.push_back(static_cast<std::uint32_t>(i));
+      }
+    }
+  }
+  // The stale rows: those that moved kMovingFraction skin (scan_rows) of
+  // entities in the moving broad phase (own pairs, or in the grid), and the
+  // rows of entities that joined the grid; ascending.
+  stale_list_.clear();
+  auto in_phase = [&](std::uint32_t i) {
+    const int e = layout.owner[i];
+    return rules.has_own(e) || gridded(rules, e);
+  };
+  moved_.erase(std::remove_if(moved_.begin(), moved_.end(), [&](std::uint32_t i) { return !in_phase(i); }),
+               moved_.end());
+  std::set_union(moved_.begin(), moved_.end(), entered_rows_.begin(), entered_rows_.end(),
+                 std::back_inserter(stale_list_));
+  for (const std::uint32_t i : stale_list_) moving_stale_[i] = 1;
   if (stale_list_.empty()) return;
   moving_rebuilds_ += static_cast<std::int64_t>(stale_list_.size());
   // Re-bin the stale particles at their new reference positions (serial: the
@@ -205,14 +259,12 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
   if (edits_.size() < chunks) edits_.resize(chunks);
   std::size_t old_entries = 0, new_entries = 0;
   for (const std::uint32_t i : stale_list_) old_entries += moving_rows_[i].size();
-  pool.parallel_for(static_cast<int>(chunks), [&](int begin, int end) {
-    for (int c = begin; c < end; ++c) {
-      std::vector<RowEdit>& edits = edits_[c];
-      edits.clear();
-      const std::size_t last = std::min(stale_list_.size(), (c + 1) * kChunk);
-      for (std::size_t k = c * kChunk; k < last; ++k) rebuild_row(state, rules, stale_list_[k], edits);
-    }
-  }, 1);
+  pool.parallel_items(static_cast<int>(chunks), [&](int c) {
+    std::vector<RowEdit>& edits = edits_[c];
+    edits.clear();
+    const std::size_t last = std::min(stale_list_.size(), (c + 1) * kChunk);
+    for (std::size_t k = c * kChunk; k < last; ++k) rebuild_row(state, rules, stale_list_[k], edits);
+  });
   for (const std::uint32_t i : stale_list_) new_entries += moving_rows_[i].size();
   // The edits touch rows that were not rebuilt: each row's set, kept sorted,
   // is the same whatever order the edits come in.
@@ -231,15 +283,19 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
     }
   }
   entries_ = entries_ + new_entries - old_entries;
+  for (const std::uint32_t i : stale_list_) moving_stale_[i] = 0;
 }
 
 std::size_t ContactCandidates::bytes() const {
   std::size_t b = static_cast<std::size_t>(terrain_ref_.size() + moving_ref_.size()) * sizeof(double);
   for (const auto& r : terrain_rows_) b += r.capacity() * sizeof(std::uint32_t) + sizeof(r);
   for (const auto& r : moving_rows_) b += r.capacity() * sizeof(std::uint32_t) + sizeof(r);
-  b += (terrain_stale_.capacity() + stale_list_.capacity()) * sizeof(std::uint32_t) + moving_stale_.capacity();
-  for (const auto* lists : {&terrain_lists_, &moving_lists_}) {
-    for (const auto& l : *lists) b += sizeof(l) + l.capacity() * sizeof(std::uint32_t);
+  b += (terrain_stale_.capacity() + stale_list_.capacity() + moved_.capacity() + entered_rows_.capacity()) *
+           sizeof(std::uint32_t) +
+       moving_stale_.capacity();
+  for (const RowScan& s : scans_) {
+    b += sizeof(s) + (s.terrain.capacity() + s.moved.capacity()) * sizeof(std::uint32_t) +
+         s.boxes.capacity() * sizeof(BoxPiece);
   }
   b += chunk_delta_.capacity() * sizeof(std::int64_t);
   for (const auto& e : edits_) b += sizeof(e) + e.capacity() * sizeof(RowEdit);

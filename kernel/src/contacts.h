@@ -61,8 +61,20 @@ class ContactCandidates {
     bool add;
     bool operator<(const RowEdit& o) const { return row != o.row ? row < o.row : j < o.j; }
   };
-  void rebuild_terrain(const State& state, const CollisionRules& rules, const TerrainGrid& grid,
-                       ThreadPool& pool);
+  // One block of rows' findings in the pass over the positions (scan_rows).
+  struct BoxPiece {
+    int entity;
+    double lo[3], hi[3];
+    bool finite;
+  };
+  struct RowScan {
+    std::vector<std::uint32_t> terrain;  // stale terrain rows, ascending
+    std::vector<std::uint32_t> moved;    // rows of the moving broad phase that moved far enough
+    std::vector<BoxPiece> boxes;         // the block's piece of each entity's box
+  };
+  void scan_rows(const State& state, const CollisionRules& rules, bool terrain, bool moving,
+                 ThreadPool& pool);
+  void rebuild_terrain(const State& state, const TerrainGrid& grid, ThreadPool& pool);
   void rebuild_moving(const State& state, const CollisionRules& rules, ThreadPool& pool);
   void rebuild_row(const State& state, const CollisionRules& rules, std::uint32_t i,
                    std::vector<RowEdit>& edits);
@@ -73,11 +85,11 @@ class ContactCandidates {
   Eigen::Matrix3Xd moving_ref_;   // (3 x moving) position when each moving row was rebuilt
   std::vector<std::vector<std::uint32_t>> terrain_rows_;  // (moving) ascending global j
   std::vector<std::vector<std::uint32_t>> moving_rows_;   // (moving) ascending global j
-  std::vector<std::vector<std::uint32_t>> terrain_lists_;  // scratch: stale terrain rows per block of rows
+  std::vector<RowScan> scans_;                // scratch: per block of rows
   std::vector<std::uint32_t> terrain_stale_;  // scratch: the stale terrain rows, ascending
   std::vector<std::int64_t> chunk_delta_;     // scratch: change in entries per chunk of terrain_stale_
-  std::vector<std::uint8_t> moving_stale_;   // (moving) scratch: row rebuilt this step
-  std::vector<std::vector<std::uint32_t>> moving_lists_;  // scratch: stale moving rows per block of rows
+  std::vector<std::uint8_t> moving_stale_;   // (moving) scratch: row rebuilt this step (0 between updates)
+  std::vector<std::uint32_t> moved_, entered_rows_;  // scratch: rows to merge into stale_list_
   std::vector<std::uint32_t> stale_list_;    // scratch: the stale moving rows, ascending
   std::vector<std::vector<RowEdit>> edits_;  // scratch: edits per chunk of stale_list_
   bool gridded(const CollisionRules& rules, int e) const {

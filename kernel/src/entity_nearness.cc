@@ -13,37 +13,28 @@ void EntityNearness::init(int entities) {
   order_.clear();
 }
 
-void EntityNearness::update(const State& state, const CollisionRules& rules, double enter_gap,
-                            double leave_gap, ThreadPool& pool) {
-  const BlockLayout& layout = rules.layout();
-  const int entities = static_cast<int>(layout.entities.size());
+void EntityNearness::clear_boxes() {
   const double inf = std::numeric_limits<double>::infinity();
-  pool.parallel_for(entities, [&](int begin, int end) {
-    for (int e = begin; e < end; ++e) {
-      const Block b = layout.entities[e].block;
-      double* box = &box_[6 * static_cast<std::size_t>(e)];
-      for (int a = 0; a < 3; ++a) {
-        box[a] = inf;
-        box[3 + a] = -inf;
-      }
-      bool finite = true;
-      for (int i = b.first; i < b.first + b.count; ++i) {
-        for (int a = 0; a < 3; ++a) {
-          const double x = state.p(a, i);
-          finite = finite && std::isfinite(x);
-          box[a] = std::min(box[a], x);
-          box[3 + a] = std::max(box[3 + a], x);
-        }
-      }
-      // A non-finite position (the step is about to fail) meets everything.
-      if (!finite) {
-        for (int a = 0; a < 3; ++a) {
-          box[a] = -inf;
-          box[3 + a] = inf;
-        }
-      }
+  for (std::size_t e = 0; e < near_.size(); ++e) {
+    double* box = &box_[6 * e];
+    for (int a = 0; a < 3; ++a) {
+      box[a] = inf;
+      box[3 + a] = -inf;
     }
-  }, 8);
+  }
+}
+
+void EntityNearness::widen(int e, const double lo[3], const double hi[3], bool finite) {
+  double* box = &box_[6 * static_cast<std::size_t>(e)];
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    box[a] = finite ? std::min(box[a], lo[a]) : -inf;
+    box[3 + a] = finite ? std::max(box[3 + a], hi[a]) : inf;
+  }
+}
+
+void EntityNearness::sweep(const CollisionRules& rules, double enter_gap, double leave_gap) {
+  const int entities = static_cast<int>(near_.size());
   was_near_.swap(near_);
   std::fill(near_.begin(), near_.end(), 0);
   // Ties in lo x broken by index: the order is a function of the positions.

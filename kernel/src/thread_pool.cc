@@ -44,12 +44,13 @@ std::pair<int, int> part_range(int n, int parts, int k) {
 
 ThreadPool::ThreadPool(int threads) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  claims_ = std::make_unique<Claim[]>(static_cast<std::size_t>(threads));
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
 }
 
 ThreadPool::~ThreadPool() {
   stop_.store(true, std::memory_order_seq_cst);
-  generation_.fetch_add(1, std::memory_order_seq_cst);
+  seq_.fetch_add(2, std::memory_order_seq_cst);  // a "job" whose readers see stop_
   {
     std::lock_guard<std::mutex> lock(mutex_);
   }
@@ -65,24 +66,70 @@ void ThreadPool::parallel_for(int n, const std::function<void(int, int)>& fn, in
     return;
   }
   ++dispatches_;
-  job_ = &fn;
-  job_n_ = n;
-  job_parts_ = parts;
-  // Every worker reports, even one without a part: none may still be reading
-  // this job's fields when the next job overwrites them.
-  pending_.store(static_cast<int>(workers_.size()), std::memory_order_relaxed);
-  generation_.fetch_add(1, std::memory_order_seq_cst);  // publishes the job
+  // Publish under the sequence lock (only this thread writes it).
+  const std::uint64_t s = seq_.load(std::memory_order_relaxed);
+  seq_.store(s + 1, std::memory_order_relaxed);
+  std::atomic_thread_fence(std::memory_order_release);
+  job_fn_.store(&fn, std::memory_order_relaxed);
+  job_n_.store(n, std::memory_order_relaxed);
+  job_parts_.store(parts, std::memory_order_relaxed);
+  parts_done_.store(0, std::memory_order_relaxed);  // the last job's parts are all done
+  seq_.store(s + 2, std::memory_order_seq_cst);
   if (sleepers_.load(std::memory_order_seq_cst) > 0) {
     { std::lock_guard<std::mutex> lock(mutex_); }  // a sleeper is inside wait() or sees the bump
     wake_.notify_all();
   }
-  const auto [b, e] = part_range(n, parts, 0);
-  fn(b, e);
-  wait_for_workers();
+  run_parts(0, (s + 2) / 2, Job{&fn, n, parts});
+  wait_for_parts(parts);
 }
 
-void ThreadPool::wait_for_workers() {
-  auto all_done = [this] { return pending_.load(std::memory_order_seq_cst) == 0; };
+void ThreadPool::parallel_items(int n, const std::function<void(int)>& fn) {
+  if (n <= 0) return;
+  if (size() == 1 || n == 1) {
+    for (int k = 0; k < n; ++k) fn(k);
+    return;
+  }
+  // One counter, claimed an item at a time; the join publishes the results.
+  std::atomic<int> next{0};
+  parallel_for(std::min(n, size()), [&](int, int) {
+    for (int k = next.fetch_add(1, std::memory_order_relaxed); k < n;
+         k = next.fetch_add(1, std::memory_order_relaxed)) {
+      fn(k);
+    }
+  }, 1);
+}
+
+void ThreadPool::run_parts(int home, std::uint64_t number, const Job& job) {
+  // A part is free in job `number` while its claim is older; a late worker
+  // holding a finished job finds every part of it claimed.
+  auto claim = [&](int k) {
+    std::atomic<std::uint64_t>& c = claims_[static_cast<std::size_t>(k)].job;
+    std::uint64_t v = c.load(std::memory_order_relaxed);
+    while (v < number) {
+      if (c.compare_exchange_weak(v, number, std::memory_order_acq_rel, std::memory_order_relaxed)) return true;
+    }
+    return false;
+  };
+  auto run = [&](int k) {
+    const auto [b, e] = part_range(job.n, job.parts, k);
+    (*job.fn)(b, e);
+    if (parts_done_.fetch_add(1, std::memory_order_seq_cst) + 1 == job.parts &&
+        caller_sleeping_.load(std::memory_order_seq_cst)) {
+      { std::lock_guard<std::mutex> lock(mutex_); }
+      done_.notify_one();
+    }
+  };
+  if (home < job.parts && claim(home)) run(home);
+  for (int k = 0; k < job.parts; ++k) {
+    if (k != home && claim(k)) {
+      taken_over_.fetch_add(1, std::memory_order_relaxed);
+      run(k);
+    }
+  }
+}
+
+void ThreadPool::wait_for_parts(int parts) {
+  auto all_done = [this, parts] { return parts_done_.load(std::memory_order_seq_cst) == parts; };
   if (spin_until(all_done)) return;
   blocked_.fetch_add(1, std::memory_order_relaxed);
   std::unique_lock<std::mutex> lock(mutex_);
@@ -92,9 +139,12 @@ void ThreadPool::wait_for_workers() {
 }
 
 void ThreadPool::worker_loop(int index) {
-  unsigned seen = 0;
+  std::uint64_t seen = 0;
   for (;;) {
-    auto new_job = [&] { return generation_.load(std::memory_order_seq_cst) != seen; };
+    auto new_job = [&] {
+      const std::uint64_t s = seq_.load(std::memory_order_seq_cst);
+      return s != seen && (s & 1) == 0;
+    };
     if (!spin_until(new_job)) {
       blocked_.fetch_add(1, std::memory_order_relaxed);
       std::unique_lock<std::mutex> lock(mutex_);
@@ -102,19 +152,16 @@ void ThreadPool::worker_loop(int index) {
       wake_.wait(lock, new_job);
       sleepers_.fetch_sub(1, std::memory_order_relaxed);
     }
-    seen = generation_.load(std::memory_order_acquire);
+    // Read the job between two equal, even values of seq_.
+    const std::uint64_t s = seq_.load(std::memory_order_acquire);
+    if ((s & 1) != 0 || s == seen) continue;
+    const Job job{job_fn_.load(std::memory_order_relaxed), job_n_.load(std::memory_order_relaxed),
+                  job_parts_.load(std::memory_order_relaxed)};
+    std::atomic_thread_fence(std::memory_order_acquire);
+    if (seq_.load(std::memory_order_relaxed) != s) continue;
+    seen = s;
     if (stop_.load(std::memory_order_acquire)) return;
-    const std::function<void(int, int)>* job = job_;
-    const int n = job_n_, parts = job_parts_;
-    if (index < parts) {
-      const auto [b, e] = part_range(n, parts, index);
-      (*job)(b, e);
-    }
-    if (pending_.fetch_sub(1, std::memory_order_seq_cst) == 1 &&
-        caller_sleeping_.load(std::memory_order_seq_cst)) {
-      { std::lock_guard<std::mutex> lock(mutex_); }
-      done_.notify_one();
-    }
+    run_parts(index, s / 2, job);
   }
 }
 

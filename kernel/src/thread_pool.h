@@ -2,11 +2,20 @@
 // function of (n, threads), and every row is computed alone, so results never
 // depend on the thread count (design.md section 6.9).
 //
+// Parts are claimed, not assigned: each thread first claims its own part
+// (thread k part k, so a part's rows stay on one core from job to job), then
+// any part still unclaimed. A caller whose worker is descheduled (the host
+// preempted it, or the kernel woke it on the caller's own CPU) runs that
+// part itself instead of waiting for it, and never waits for a worker that
+// has no part: the job is published under a sequence lock and claims carry
+// the job's number, so a late worker can neither run a finished job nor see
+// a half-written one.
+//
 // Hand-over is hybrid: a worker that finished a job, and the caller waiting
-// for the workers, busy-wait for a short, time-bounded while (kSpinTime)
+// for claimed parts, busy-wait for a short, time-bounded while (kSpinTime)
 // before they block on a condition variable. A step is a dozen jobs a few
 // microseconds apart, so on an idle machine every hand-over after the first
-// is caught while spinning (well under a microsecond), where a condition
+// is caught while spinning (about a microsecond), where a condition
 // variable's wake-up costs 10 to 50 microseconds per job, which on a step of
 // a few hundred microseconds ate the whole gain of a second thread (crowd_100
 // ran at 0.7x on 2 threads). On a busy machine a spinning thread holds a core
@@ -17,7 +26,9 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -34,29 +45,52 @@ class ThreadPool {
 
   int size() const { return static_cast<int>(workers_.size()) + 1; }
 
-  /// Runs fn(begin, end) over [0, n) split into up to size() contiguous parts,
-  /// the caller taking the first. Below min_per_thread items per part it runs
-  /// fewer parts (a hand-over costs more than a small loop).
+  /// Runs fn(begin, end) over [0, n) split into up to size() contiguous parts
+  /// (part k of p is [n k / p, n (k + 1) / p)); the caller's thread takes the
+  /// first and any a worker has not started. Below min_per_thread items per
+  /// part it runs fewer parts (a hand-over costs more than a small loop).
   void parallel_for(int n, const std::function<void(int, int)>& fn, int min_per_thread = 512);
+
+  /// Runs fn(k) once for every k in [0, n), each item claimed by whichever
+  /// thread is free next. For items whose results do not depend on who runs
+  /// them: the split follows the cores' speed, which on a shared machine
+  /// differs by a third between two cores (a fixed split waits for the slower).
+  void parallel_items(int n, const std::function<void(int)>& fn);
 
   /// Jobs handed to workers so far (for tests and profiles).
   long long dispatches() const { return dispatches_; }
   /// Hand-overs that ended in a block rather than while spinning (workers
   /// that fell asleep before a job came, and caller waits that blocked).
   long long blocked_waits() const { return blocked_.load(std::memory_order_relaxed); }
+  /// Parts run by a thread other than their own (the caller's or a worker's).
+  long long parts_taken_over() const { return taken_over_.load(std::memory_order_relaxed); }
 
  private:
+  // A job as the workers read it; `seq_` is even while it is whole.
+  struct Job {
+    const std::function<void(int, int)>* fn;
+    int n, parts;
+  };
   void worker_loop(int index);
-  void wait_for_workers();
+  // Claims and runs parts of job `number` (own part first); false when the
+  // job was already over.
+  void run_parts(int home, std::uint64_t number, const Job& job);
+  void wait_for_parts(int parts);
 
   std::vector<std::thread> workers_;
-  // The job, written by the caller before generation_ is bumped (release) and
-  // read by the workers after they see the bump (acquire).
-  const std::function<void(int, int)>* job_ = nullptr;
-  int job_n_ = 0;
-  int job_parts_ = 0;
-  std::atomic<unsigned> generation_{0};
-  std::atomic<int> pending_{0};  // workers yet to report on the current job
+  // Sequence lock over the job fields: odd while the caller writes them, then
+  // 2 x the job's number. A worker reads the fields between two equal, even
+  // loads of seq_.
+  std::atomic<std::uint64_t> seq_{0};
+  std::atomic<const std::function<void(int, int)>*> job_fn_{nullptr};
+  std::atomic<int> job_n_{0}, job_parts_{0};
+  // The job number in which each part was last claimed (a part is free in
+  // job g while its entry is below g), each on its own cache line.
+  struct alignas(64) Claim {
+    std::atomic<std::uint64_t> job{0};
+  };
+  std::unique_ptr<Claim[]> claims_;
+  alignas(64) std::atomic<int> parts_done_{0};  // parts of the current job finished
   std::atomic<bool> stop_{false};
   // Blocking: a thread announces itself in sleepers_ / caller_sleeping_
   // under mutex_, then re-checks its condition inside the wait; whoever
@@ -68,6 +102,7 @@ class ThreadPool {
   std::atomic<bool> caller_sleeping_{false};
   long long dispatches_ = 0;
   std::atomic<long long> blocked_{0};
+  std::atomic<long long> taken_over_{0};
 };
 
 }  // namespace sixmat

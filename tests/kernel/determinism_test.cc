@@ -48,13 +48,14 @@ std::uint64_t state_hash(const World& world) {
 }
 
 // The hash after kSteps steps on `threads` threads; the pool must really have
-// split work between them (else the comparison would prove nothing).
+// split work between them (else the comparison would prove nothing): at least
+// the pass over the positions, the fused phases and the commit every step.
 std::uint64_t hash_after_steps(int threads) {
   auto world = many_chains_world(threads);
   EXPECT_EQ(world->pool().size(), threads);
   run(*world, kSteps);
   if (threads > 1) {
-    EXPECT_GT(world->pool().dispatches(), 5 * kSteps) << threads << " threads";
+    EXPECT_GT(world->pool().dispatches(), 3 * kSteps) << threads << " threads";
   }
   // Rows were rebuilt (in parallel chunks) and edited across entities.
   EXPECT_GT(world->contacts.moving_rebuilds(), 20 * world->moving());

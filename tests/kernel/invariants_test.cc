@@ -448,6 +448,37 @@ TEST(ThreadPool, CoversEveryIndexExactlyOnce) {
   }
 }
 
+// parallel_items runs every item exactly once, and hands items to whichever
+// thread is free: with the workers slowed down, the caller takes most of them
+// (a fixed split would have given it 1 / threads).
+TEST(ThreadPool, ItemsRunOnceAndFollowTheFreeThread) {
+  for (int threads : {1, 2, 3}) {
+    ThreadPool pool(threads);
+    for (int n : {0, 1, 2, 5, 64, 1000}) {
+      std::vector<std::atomic<int>> hits(static_cast<std::size_t>(n));
+      pool.parallel_items(n, [&](int k) { ++hits[k]; });
+      int wrong = 0;
+      for (int k = 0; k < n; ++k) wrong += hits[k] != 1;
+      EXPECT_EQ(wrong, 0) << threads << " threads, n " << n;
+    }
+    const std::thread::id caller = std::this_thread::get_id();
+    const int n = 60;
+    std::atomic<int> by_caller{0};
+    pool.parallel_items(n, [&](int) {
+      if (std::this_thread::get_id() == caller) {
+        ++by_caller;
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+    });
+    if (threads == 1) {
+      EXPECT_EQ(by_caller.load(), n);
+    } else {
+      EXPECT_GT(by_caller.load(), n - 2 * threads) << threads << " threads";
+    }
+  }
+}
+
 // The hand-over after the spin gave up: jobs that come after the workers
 // (and the caller) fell asleep still run on every thread, and a pool
 // destroyed while its workers sleep ends cleanly.
