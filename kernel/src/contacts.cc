@@ -53,13 +53,26 @@ void ContactCandidates::init(const State& state, double skin) {
 }
 
 void ContactCandidates::update(const State& state, const CollisionRules& rules,
-                               const TerrainGrid& grid, ThreadPool& pool) {
+                               const TerrainGrid& grid, ThreadPool& pool, const std::vector<int>& part_rows) {
   const bool terrain = grid.count() > 0, moving = rules.any_may_hit_moving();
   if (first_ && moving) nearness_.init(static_cast<int>(rules.layout().entities.size()));
-  scan_rows(state, rules, terrain, moving, pool);
-  if (terrain) rebuild_terrain(state, grid, pool);
-  if (moving) rebuild_moving(state, rules, pool);
+  scan_rows(state, rules, terrain, moving, pool, part_rows);
+  if (terrain) rebuild_terrain(state, grid, pool, part_rows);
+  if (moving) rebuild_moving(state, rules, pool, part_rows);
   first_ = false;
+}
+
+void ContactCandidates::chunk_homes(const std::vector<std::uint32_t>& rows, std::size_t chunk,
+                                    const std::vector<int>& part_rows) {
+  const std::size_t parts = part_rows.size() - 1;
+  const int chunks = static_cast<int>((rows.size() + chunk - 1) / chunk);
+  chunk_home_.assign(parts + 1, chunks);
+  chunk_home_[0] = 0;
+  int c = 0;
+  for (std::size_t k = 1; k < parts; ++k) {
+    while (c < chunks && static_cast<int>(rows[c * chunk]) < part_rows[k]) ++c;
+    chunk_home_[k] = c;
+  }
 }
 
 // One pass over the positions finds, per block of rows, what the rebuilds
@@ -68,14 +81,24 @@ void ContactCandidates::update(const State& state, const CollisionRules& rules,
 // per question, cost a quarter of crowd_100's step.) Blocks are claimed by
 // whichever thread is free; their findings are joined in block order.
 void ContactCandidates::scan_rows(const State& state, const CollisionRules& rules, bool terrain,
-                                  bool moving, ThreadPool& pool) {
+                                  bool moving, ThreadPool& pool, const std::vector<int>& part_rows) {
   const int n = state.moving;
   const double* p = state.p.data();
   const double terrain_limit2 = (0.9 * skin_) * (0.9 * skin_);
   const double moving_limit = kMovingFraction * skin_;
   const double moving_limit2 = moving_limit * moving_limit;
   const BlockLayout& layout = rules.layout();
-  const int blocks = (n + kScanBlock - 1) / kScanBlock;
+  // Blocks of kScanBlock rows within each part (a part's blocks are its home's).
+  const int parts = static_cast<int>(part_rows.size()) - 1;
+  block_row_.clear();
+  block_home_.assign(static_cast<std::size_t>(parts) + 1, 0);
+  for (int k = 0; k < parts; ++k) {
+    block_home_[k] = static_cast<int>(block_row_.size());
+    for (int r = part_rows[k]; r < part_rows[k + 1]; r += kScanBlock) block_row_.push_back(r);
+  }
+  const int blocks = static_cast<int>(block_row_.size());
+  block_home_[parts] = blocks;
+  block_row_.push_back(n);
   if (static_cast<int>(scans_.size()) < blocks) scans_.resize(blocks);
   const bool first = first_;
   const int* owner = layout.owner.data();
@@ -83,9 +106,9 @@ void ContactCandidates::scan_rows(const State& state, const CollisionRules& rule
   const std::uint8_t* meets_moving = rules.meets_moving_rows();
   const double* terrain_ref = terrain_ref_.data();
   const double* moving_ref = moving_ref_.data();
-  pool.parallel_items(blocks, [&](int blk) {
+  pool.parallel_items(block_home_, [&](int blk) {
     RowScan& scan = scans_[blk];
-    const int begin = blk * kScanBlock, end = std::min(n, begin + kScanBlock);
+    const int begin = block_row_[blk], end = std::min(block_row_[blk + 1], begin + kScanBlock);
     // Lists written by index, a row kept by adding its test (no branch on
     // the test: which rows moved is not predictable).
     scan.terrain.resize(static_cast<std::size_t>(end - begin));
@@ -146,7 +169,8 @@ void ContactCandidates::scan_rows(const State& state, const CollisionRules& rule
   }
 }
 
-void ContactCandidates::rebuild_terrain(const State& state, const TerrainGrid& grid, ThreadPool& pool) {
+void ContactCandidates::rebuild_terrain(const State& state, const TerrainGrid& grid, ThreadPool& pool,
+                                        const std::vector<int>& part_rows) {
   const double radius = kRange + skin_;
   if (terrain_stale_.empty()) return;
   // The stale rows (scan_rows) are rebuilt in chunks of the list, which
@@ -154,7 +178,8 @@ void ContactCandidates::rebuild_terrain(const State& state, const TerrainGrid& g
   // often, slow ones rarely).
   const std::size_t chunks = (terrain_stale_.size() + kTerrainChunk - 1) / kTerrainChunk;
   chunk_delta_.assign(chunks, 0);
-  pool.parallel_items(static_cast<int>(chunks), [&](int c) {
+  chunk_homes(terrain_stale_, kTerrainChunk, part_rows);
+  pool.parallel_items(chunk_home_, [&](int c) {
     std::int64_t delta = 0;
     const std::size_t last = std::min(terrain_stale_.size(), (c + 1) * kTerrainChunk);
     for (std::size_t k = c * kTerrainChunk; k < last; ++k) {
@@ -214,7 +239,7 @@ void ContactCandidates::rebuild_row(const State& state, const CollisionRules& ru
 }
 
 void ContactCandidates::rebuild_moving(const State& state, const CollisionRules& rules,
-                                       ThreadPool& pool) {
+                                       ThreadPool& pool, const std::vector<int>& part_rows) {
   const double* p = state.p.data();
   const BlockLayout& layout = rules.layout();
   const int entities = static_cast<int>(layout.entities.size());
@@ -259,7 +284,8 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
   if (edits_.size() < chunks) edits_.resize(chunks);
   std::size_t old_entries = 0, new_entries = 0;
   for (const std::uint32_t i : stale_list_) old_entries += moving_rows_[i].size();
-  pool.parallel_items(static_cast<int>(chunks), [&](int c) {
+  chunk_homes(stale_list_, kChunk, part_rows);
+  pool.parallel_items(chunk_home_, [&](int c) {
     std::vector<RowEdit>& edits = edits_[c];
     edits.clear();
     const std::size_t last = std::min(stale_list_.size(), (c + 1) * kChunk);

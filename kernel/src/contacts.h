@@ -38,8 +38,12 @@ class ContactCandidates {
   ///   across entities through the moving grid, which holds only the
   ///   entities near another (EntityNearness): an entity joining it
   ///   rebuilds all its rows, one leaving it is taken out.
+  ///   part_rows (parts + 1 entries, from 0 to the moving count) is the
+  ///   step's cut of the rows into parts, part k run by the pool's thread k
+  ///   (row_parts.h): each part's rows are scanned and rebuilt there first.
+  ///   The cut changes the speed only, never a result.
   void update(const State& state, const CollisionRules& rules, const TerrainGrid& grid,
-              ThreadPool& pool);
+              ThreadPool& pool, const std::vector<int>& part_rows);
 
   const std::vector<std::uint32_t>& moving_row(int i) const { return moving_rows_[i]; }
   const std::vector<std::uint32_t>& terrain_row(int i) const { return terrain_rows_[i]; }
@@ -73,9 +77,16 @@ class ContactCandidates {
     std::vector<BoxPiece> boxes;         // the block's piece of each entity's box
   };
   void scan_rows(const State& state, const CollisionRules& rules, bool terrain, bool moving,
-                 ThreadPool& pool);
-  void rebuild_terrain(const State& state, const TerrainGrid& grid, ThreadPool& pool);
-  void rebuild_moving(const State& state, const CollisionRules& rules, ThreadPool& pool);
+                 ThreadPool& pool, const std::vector<int>& part_rows);
+  void rebuild_terrain(const State& state, const TerrainGrid& grid, ThreadPool& pool,
+                       const std::vector<int>& part_rows);
+  void rebuild_moving(const State& state, const CollisionRules& rules, ThreadPool& pool,
+                      const std::vector<int>& part_rows);
+  // Items [first[k], first[k + 1]) of a list of rows in chunks of `chunk`
+  // (ascending) are those whose chunk starts in part k: the homes for
+  // ThreadPool::parallel_items.
+  void chunk_homes(const std::vector<std::uint32_t>& rows, std::size_t chunk,
+                   const std::vector<int>& part_rows);
   void rebuild_row(const State& state, const CollisionRules& rules, std::uint32_t i,
                    std::vector<RowEdit>& edits);
 
@@ -86,6 +97,9 @@ class ContactCandidates {
   std::vector<std::vector<std::uint32_t>> terrain_rows_;  // (moving) ascending global j
   std::vector<std::vector<std::uint32_t>> moving_rows_;   // (moving) ascending global j
   std::vector<RowScan> scans_;                // scratch: per block of rows
+  std::vector<int> block_row_;                // scratch: first row of each block (and the end)
+  std::vector<int> block_home_;               // scratch: first block of each part (and the count)
+  std::vector<int> chunk_home_;               // scratch: first chunk of each part (chunk_homes)
   std::vector<std::uint32_t> terrain_stale_;  // scratch: the stale terrain rows, ascending
   std::vector<std::int64_t> chunk_delta_;     // scratch: change in entries per chunk of terrain_stale_
   std::vector<std::uint8_t> moving_stale_;   // (moving) scratch: row rebuilt this step (0 between updates)

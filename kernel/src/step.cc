@@ -65,7 +65,7 @@ void evaluate_reactions(World& world) {
 
 void update_candidates(World& world) {
   PhaseTimer t(world.profile, Phase::BroadPhase, timed_step(world), kProfileWeight);
-  world.contacts.update(world.state, world.collisions, world.grid, world.pool());
+  world.contacts.update(world.state, world.collisions, world.grid, world.pool(), world.row_parts().row_begin);
 }
 
 void evaluate_forces(World& world) {

@@ -85,16 +85,32 @@ void ThreadPool::parallel_for(int n, const std::function<void(int, int)>& fn, in
 
 void ThreadPool::parallel_items(int n, const std::function<void(int)>& fn) {
   if (n <= 0) return;
-  if (size() == 1 || n == 1) {
-    for (int k = 0; k < n; ++k) fn(k);
+  const int ranges = std::min(n, size());
+  std::vector<int> first(static_cast<std::size_t>(ranges) + 1);
+  for (int r = 0; r <= ranges; ++r) first[r] = part_range(n, ranges, std::min(r, ranges - 1)).first;
+  first[ranges] = n;
+  parallel_items(first, fn);
+}
+
+void ThreadPool::parallel_items(const std::vector<int>& first, const std::function<void(int)>& fn) {
+  const int ranges = static_cast<int>(first.size()) - 1;
+  if (ranges < 1 || first.back() <= 0) return;
+  if (size() == 1 || ranges == 1) {
+    for (int k = 0; k < first.back(); ++k) fn(k);
     return;
   }
-  // One counter, claimed an item at a time; the join publishes the results.
-  std::atomic<int> next{0};
-  parallel_for(std::min(n, size()), [&](int, int) {
-    for (int k = next.fetch_add(1, std::memory_order_relaxed); k < n;
-         k = next.fetch_add(1, std::memory_order_relaxed)) {
-      fn(k);
+  if (static_cast<int>(cursors_.size()) < ranges) cursors_ = std::vector<Cursor>(static_cast<std::size_t>(ranges));
+  for (int r = 0; r < ranges; ++r) cursors_[r].next.store(first[r], std::memory_order_relaxed);
+  // The join publishes the results; the cursors are published with the job.
+  parallel_for(ranges, [&](int b, int e) {
+    for (int own = b; own < e; ++own) {
+      for (int d = 0; d < ranges; ++d) {
+        const int r = (own + d) % ranges;
+        for (int k = cursors_[r].next.fetch_add(1, std::memory_order_relaxed); k < first[r + 1];
+             k = cursors_[r].next.fetch_add(1, std::memory_order_relaxed)) {
+          fn(k);
+        }
+      }
     }
   }, 1);
 }

@@ -57,6 +57,16 @@ class ThreadPool {
   /// differs by a third between two cores (a fixed split waits for the slower).
   void parallel_items(int n, const std::function<void(int)>& fn);
 
+  /// The same with a home for each item: items [first[r], first[r + 1]) are
+  /// range r's (first[0] = 0; n = first.back()), and the thread that takes
+  /// part r of the job runs them first, then helps with the other ranges
+  /// (one item at a time, from the front). With the ranges cut as the rows
+  /// of the step's parts (row_parts.h), a row's data stays in its core's
+  /// cache while the loads are even, and moves only when they are not: a
+  /// split without homes ran the broad phase at 1.1 - 1.2x on 2 threads,
+  /// each core reading rows the other had just written.
+  void parallel_items(const std::vector<int>& first, const std::function<void(int)>& fn);
+
   /// Jobs handed to workers so far (for tests and profiles).
   long long dispatches() const { return dispatches_; }
   /// Hand-overs that ended in a block rather than while spinning (workers
@@ -91,6 +101,10 @@ class ThreadPool {
   };
   std::unique_ptr<Claim[]> claims_;
   alignas(64) std::atomic<int> parts_done_{0};  // parts of the current job finished
+  struct alignas(64) Cursor {
+    std::atomic<int> next{0};
+  };
+  std::vector<Cursor> cursors_;  // next unclaimed item of each range (parallel_items)
   std::atomic<bool> stop_{false};
   // Blocking: a thread announces itself in sleepers_ / caller_sleeping_
   // under mutex_, then re-checks its condition inside the wait; whoever
