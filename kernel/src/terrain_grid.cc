@@ -43,6 +43,9 @@ void TerrainGrid::build(const double* p, int first, int count, double cell_size)
     h_ *= 1.25;
   }
   inv_h_ = 1.0 / h_;
+  // Rounding in cell_of can place a particle a few ulps outside its cell's
+  // nominal box; this bound is many orders of magnitude above that.
+  margin_ = 1e-9 * (origin_.cwiseAbs().maxCoeff() + top_.cwiseAbs().maxCoeff() + h_);
   for (int a = 0; a < 3; ++a) dims_[a] = static_cast<int>(std::floor((hi[a] - lo[a]) / h_)) + 1;
   const std::size_t ncells = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
   // Counting sort by cell; visiting k ascending keeps each cell ascending.
@@ -103,7 +106,19 @@ int TerrainGrid::nearest(const Eigen::Vector3d& x) const {
   // sq_dist written out on hoisted coordinates (the same arithmetic): this
   // loop is most of every Inchworm leg's React.
   const double xx = x.x(), xy = x.y(), xz = x.z();
-  auto consider_cell = [&](int ix, int iy, int iz) {
+  // How far x lies outside cell i's extent along axis a (0 inside), less
+  // margin_ for rounding in cell_of: a cell whose box is further than the best
+  // distance so far holds no nearer particle and is skipped unread. The box
+  // is cut to the particles' bounding box (exact), so that above a flat
+  // terrain the height counts. (Without this, a leg resting 1.9 above a flat
+  // terrain read 25 cells a query.)
+  auto gap = [&](int a, int i) {
+    const double lo = std::max(origin_[a] + i * h_, origin_[a]), hi = std::min(origin_[a] + (i + 1) * h_, top_[a]);
+    return std::max({0.0, lo - x[a] - margin_, x[a] - hi - margin_});
+  };
+  auto consider_cell = [&](int ix, int iy, int iz, double gap_xy2) {
+    const double gz = gap(2, iz);
+    if (gap_xy2 + gz * gz > best) return;  // equal may still hold a lower index
     const std::size_t c = cell_index(ix, iy, iz);
     for (std::uint32_t e = cell_start_[c]; e < cell_start_[c + 1]; ++e) {
       const std::uint32_t k = ids_[e];
@@ -132,13 +147,17 @@ int TerrainGrid::nearest(const Eigen::Vector3d& x) const {
     const int y0 = std::max(c0[1] - s, 0), y1 = std::min(c0[1] + s, dims_[1] - 1);
     const int z0 = std::max(c0[2] - s, 0), z1 = std::min(c0[2] + s, dims_[2] - 1);
     for (int ix = x0; ix <= x1; ++ix) {
+      const double gx = gap(0, ix);
       for (int iy = y0; iy <= y1; ++iy) {
+        const double gy = gap(1, iy);
+        const double gap_xy2 = gx * gx + gy * gy;
+        if (gap_xy2 > best) continue;
         const bool face = std::abs(ix - c0[0]) == s || std::abs(iy - c0[1]) == s;
         if (face) {
-          for (int iz = z0; iz <= z1; ++iz) consider_cell(ix, iy, iz);
+          for (int iz = z0; iz <= z1; ++iz) consider_cell(ix, iy, iz, gap_xy2);
         } else {
-          if (c0[2] - s >= 0) consider_cell(ix, iy, c0[2] - s);
-          if (s > 0 && c0[2] + s < dims_[2]) consider_cell(ix, iy, c0[2] + s);
+          if (c0[2] - s >= 0) consider_cell(ix, iy, c0[2] - s, gap_xy2);
+          if (s > 0 && c0[2] + s < dims_[2]) consider_cell(ix, iy, c0[2] + s, gap_xy2);
         }
       }
     }

@@ -52,6 +52,7 @@ class TerrainGrid final : public TerrainQueries {
   Eigen::Vector3d top_ = Eigen::Vector3d::Zero();     // bounding box upper corner
   double h_ = 2.0;
   double inv_h_ = 0.5;
+  double margin_ = 0.0;  // slack for rounding in cell_of when cells are skipped by distance
   Cell dims_{0, 0, 0};
   std::vector<std::uint32_t> cell_start_;  // (cells + 1) offsets into ids_
   std::vector<std::uint32_t> ids_;         // global indices by cell, ascending within each

@@ -126,6 +126,12 @@ std::vector<Eigen::Vector3d> query_points(const TerrainCase& t, std::mt19937_64&
     Eigen::Vector3d dir(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1));
     out.push_back(centre + dir * extent * std::pow(10.0, uniform(rng, 0.0, 4.0)));
   }
+  for (int q = 0; q < 60; ++q) {
+    // Resting on the terrain, as an Inchworm's leg does (1.5 - 2.5 above a
+    // particle, up to a spacing aside): most cells are skipped by distance.
+    const int a = uniform_int(rng, 0, t.count() - 1);
+    out.push_back(particle(a) + Eigen::Vector3d(uniform(rng, -1, 1), uniform(rng, 1.5, 2.5), uniform(rng, -1, 1)));
+  }
   for (int q = 0; q < 40; ++q) {
     const int a = uniform_int(rng, 0, t.count() - 1), b = uniform_int(rng, 0, t.count() - 1);
     out.push_back(particle(a));
