@@ -54,22 +54,58 @@ class Laps {
   Clock::time_point last_{};
 };
 
+// A part's share of the job: entities [e0, e1), rows [r0, r1), of part `home`.
+struct Piece {
+  int e0, e1, r0, r1, home;
+};
+
+// Each part cut into up to kPiecesPerPart pieces of about equal rows, at
+// entity boundaries, in row order; first[k] is part k's first piece. A
+// thread runs its own part's pieces, then what is left of the other's: the
+// parts' cut follows the cores' speed only every kProfileEvery steps, and a
+// core slowed down (another tenant on its physical core) in between would
+// leave the other waiting.
+constexpr int kPiecesPerPart = 4;
+void cut_pieces(const BlockLayout& layout, const RowParts& parts, std::vector<Piece>& pieces,
+                std::vector<int>& first) {
+  pieces.clear();
+  first.assign(static_cast<std::size_t>(parts.parts) + 1, 0);
+  for (int k = 0; k < parts.parts; ++k) {
+    first[k] = static_cast<int>(pieces.size());
+    const int e_end = parts.entity_begin[k + 1], rows = parts.row_begin[k + 1] - parts.row_begin[k];
+    int e = parts.entity_begin[k];
+    for (int q = 0; q < kPiecesPerPart && e < e_end; ++q) {
+      // Entities until the piece's share of rows is reached (the last takes the rest).
+      const int goal = parts.row_begin[k] + static_cast<int>(static_cast<long long>(rows) * (q + 1) / kPiecesPerPart);
+      const int e_start = e;
+      while (e < e_end && (q == kPiecesPerPart - 1 || layout.entities[e].block.first < goal || e == e_start)) ++e;
+      const int r0 = layout.entities[e_start].block.first;
+      const int r1 = e < e_end ? layout.entities[e].block.first : parts.row_begin[k + 1];
+      pieces.push_back({e_start, e, r0, r1, k});
+    }
+  }
+  first[parts.parts] = static_cast<int>(pieces.size());
+}
+
 }  // namespace
 
 void run_fused_phases(World& world, const RowParts& parts, bool timed, double weight) {
   State& st = world.state;
   const int entities = static_cast<int>(world.layout.entities.size());
   EntityFaults react(entities), remember(entities);
-  std::vector<std::uint8_t> finite(parts.parts, 1);  // a word per part: no sharing
+  std::vector<Piece> pieces;
+  std::vector<int> first_piece;
+  cut_pieces(world.layout, parts, pieces, first_piece);
+  std::vector<std::uint8_t> finite(pieces.size(), 1);  // a word per piece: no sharing
   std::array<double, kStages> first_part{};
-  std::vector<double> part_seconds(timed ? parts.parts : 0, 0.0);
+  std::vector<double> piece_seconds(timed ? pieces.size() : 0, 0.0);
   const Clock::time_point start = timed ? Clock::now() : Clock::time_point{};
-  world.pool().parallel_for(parts.parts, [&](int k_begin, int k_end) {
-    for (int k = k_begin; k < k_end; ++k) {
+  world.pool().parallel_items(first_piece, [&](int k) {
+    {
       const Clock::time_point part_start = timed ? Clock::now() : Clock::time_point{};
       Laps laps(timed && k == 0);
-      const int e0 = parts.entity_begin[k], e1 = parts.entity_begin[k + 1];
-      const int r0 = parts.row_begin[k], r1 = parts.row_begin[k + 1];
+      const int e0 = pieces[k].e0, e1 = pieces[k].e1;
+      const int r0 = pieces[k].r0, r1 = pieces[k].r1;
       react.run(world.layout, e0, e1, st.r, [&](int e) { react_entity(world, e); });
       laps.lap(first_part[kReact]);
       remember.run(world.layout, e0, e1, st.m_next, [&](int e) { remember_entity(world, e); });
@@ -82,11 +118,11 @@ void run_fused_phases(World& world, const RowParts& parts, bool timed, double we
       laps.lap(first_part[kContacts]);
       finite[k] = integrate_rows(st, world.settings.time_step, r0, r1);
       laps.lap(first_part[kIntegrate]);
-      if (timed) part_seconds[k] = std::chrono::duration<double>(Clock::now() - part_start).count();
+      if (timed) piece_seconds[k] = std::chrono::duration<double>(Clock::now() - part_start).count();
     }
-  }, 1);
+  });
   if (timed) {
-    // The first part's stages, scaled so that they add up to the job's wall
+    // The first piece's stages, scaled so that they add up to the job's wall
     // time (the wait for the slowest part included).
     const double wall = std::chrono::duration<double>(Clock::now() - start).count();
     double sum = 0.0;
@@ -94,8 +130,12 @@ void run_fused_phases(World& world, const RowParts& parts, bool timed, double we
     const double scale = sum > 0.0 ? weight * wall / sum : 0.0;
     for (int s = 0; s < kStages; ++s) world.profile.add(kStagePhase[s], scale * first_part[s]);
   }
-  // Before anything can throw: the parts' times steer the next cuts.
-  if (timed) world.rebalance_row_parts(part_seconds);
+  // Before anything can throw: the parts' times (their pieces' sums) steer the next cuts.
+  if (timed) {
+    std::vector<double> part_seconds(parts.parts, 0.0);
+    for (std::size_t k = 0; k < pieces.size(); ++k) part_seconds[pieces[k].home] += piece_seconds[k];
+    world.rebalance_row_parts(part_seconds);
+  }
   react.raise(world, "React", "R (from the plugin's React)");
   if (std::find(finite.begin(), finite.end(), 0) != finite.end()) {
     for (int i = 0; i < st.moving; ++i) {

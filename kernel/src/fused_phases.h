@@ -1,7 +1,9 @@
-// The paper step's R, M, B, C and integration as one job per part of the
-// moving rows (row_parts.h): a part runs React and Remember for its entities,
-// then B, C and v', p' for its rows, all from the start-of-step state, so the
-// parts never wait for each other and every core keeps to its own rows.
+// The paper step's R, M, B, C and integration as one job over the parts of
+// the moving rows (row_parts.h), each part in a few pieces cut at entity
+// boundaries: a piece runs React and Remember for its entities, then B, C and
+// v', p' for its rows, all from the start-of-step state, so the pieces never
+// wait for each other. Thread k runs part k's pieces first (every core keeps
+// to its own rows), then helps with what is left of the others.
 #pragma once
 
 #include "row_parts.h"
@@ -16,7 +18,7 @@ bool integrate_rows(State& state, double t, int begin, int end);
 
 /// Fills state.r, m_next, bond, contact, v_next and p_next over `parts`
 /// (which must be aligned); the contact candidates must be current. On a
-/// timed step the phases' times, measured in the first part and scaled to
+/// timed step the phases' times, measured in the first piece and scaled to
 /// the job's wall time, go to the profile. Throws SimulationError as the
 /// phases run one by one would: React's faults first, then a non-finite
 /// result, then Remember's.
