@@ -57,8 +57,37 @@ void ContactCandidates::update(const State& state, const CollisionRules& rules,
   const bool terrain = grid.count() > 0, moving = rules.any_may_hit_moving();
   if (first_ && moving) nearness_.init(static_cast<int>(rules.layout().entities.size()));
   scan_rows(state, rules, terrain, moving, pool, part_rows);
-  if (terrain) rebuild_terrain(state, grid, pool, part_rows);
-  if (moving) rebuild_moving(state, rules, pool, part_rows);
+  // Both kinds of stale rows are rebuilt in one job (a hand-over less per
+  // step): chunks of the lists, each homed on the part of its first row,
+  // which balances the threads however the stale rows lie (fast entities
+  // rebuild often, slow ones rarely) while keeping rows on their core.
+  const int terrain_chunks = terrain ? static_cast<int>((terrain_stale_.size() + kTerrainChunk - 1) / kTerrainChunk) : 0;
+  const int moving_chunks = moving ? list_moving(state, rules) : 0;
+  if (terrain_chunks + moving_chunks > 0) {
+    const int parts = static_cast<int>(part_rows.size()) - 1;
+    chunk_homes(terrain_stale_, kTerrainChunk, part_rows);
+    const std::vector<int> terrain_home = chunk_home_;
+    chunk_homes(stale_list_, kChunk, part_rows);
+    items_.clear();
+    item_home_.assign(static_cast<std::size_t>(parts) + 1, 0);
+    for (int k = 0; k < parts; ++k) {
+      item_home_[k] = static_cast<int>(items_.size());
+      for (int c = terrain_home[k]; c < terrain_home[k + 1]; ++c) items_.push_back(c);
+      for (int c = chunk_home_[k]; c < chunk_home_[k + 1]; ++c) items_.push_back(terrain_chunks + c);
+    }
+    item_home_[parts] = static_cast<int>(items_.size());
+    chunk_delta_.assign(static_cast<std::size_t>(terrain_chunks), 0);
+    pool.parallel_items(item_home_, [&](int k) {
+      const int item = items_[k];
+      if (item < terrain_chunks) {
+        rebuild_terrain_chunk(state, grid, item);
+      } else {
+        rebuild_moving_chunk(state, rules, item - terrain_chunks);
+      }
+    });
+  }
+  if (terrain_chunks > 0) finish_terrain();
+  if (moving_chunks > 0) finish_moving();
   first_ = false;
 }
 
@@ -169,30 +198,23 @@ void ContactCandidates::scan_rows(const State& state, const CollisionRules& rule
   }
 }
 
-void ContactCandidates::rebuild_terrain(const State& state, const TerrainGrid& grid, ThreadPool& pool,
-                                        const std::vector<int>& part_rows) {
+void ContactCandidates::rebuild_terrain_chunk(const State& state, const TerrainGrid& grid, int c) {
   const double radius = kRange + skin_;
-  if (terrain_stale_.empty()) return;
-  // The stale rows (scan_rows) are rebuilt in chunks of the list, which
-  // balances the threads however the stale rows lie (fast entities rebuild
-  // often, slow ones rarely).
-  const std::size_t chunks = (terrain_stale_.size() + kTerrainChunk - 1) / kTerrainChunk;
-  chunk_delta_.assign(chunks, 0);
-  chunk_homes(terrain_stale_, kTerrainChunk, part_rows);
-  pool.parallel_items(chunk_home_, [&](int c) {
-    std::int64_t delta = 0;
-    const std::size_t last = std::min(terrain_stale_.size(), (c + 1) * kTerrainChunk);
-    for (std::size_t k = c * kTerrainChunk; k < last; ++k) {
-      const std::uint32_t i = terrain_stale_[k];
-      std::vector<std::uint32_t>& row = terrain_rows_[i];
-      delta -= static_cast<std::int64_t>(row.size());
-      terrain_ref_.col(i) = state.p.col(i);
-      row.clear();
-      grid.gather_within(state.p.col(i), radius, row);
-      delta += static_cast<std::int64_t>(row.size());
-    }
-    chunk_delta_[c] = delta;
-  });
+  std::int64_t delta = 0;
+  const std::size_t last = std::min(terrain_stale_.size(), (c + 1) * kTerrainChunk);
+  for (std::size_t k = c * kTerrainChunk; k < last; ++k) {
+    const std::uint32_t i = terrain_stale_[k];
+    std::vector<std::uint32_t>& row = terrain_rows_[i];
+    delta -= static_cast<std::int64_t>(row.size());
+    terrain_ref_.col(i) = state.p.col(i);
+    row.clear();
+    grid.gather_within(state.p.col(i), radius, row);
+    delta += static_cast<std::int64_t>(row.size());
+  }
+  chunk_delta_[c] = delta;
+}
+
+void ContactCandidates::finish_terrain() {
   terrain_rebuilds_ += static_cast<std::int64_t>(terrain_stale_.size());
   std::int64_t delta = 0;
   for (const std::int64_t d : chunk_delta_) delta += d;
@@ -238,8 +260,7 @@ void ContactCandidates::rebuild_row(const State& state, const CollisionRules& ru
   std::sort(row.begin(), row.end());
 }
 
-void ContactCandidates::rebuild_moving(const State& state, const CollisionRules& rules,
-                                       ThreadPool& pool, const std::vector<int>& part_rows) {
+int ContactCandidates::list_moving(const State& state, const CollisionRules& rules) {
   const double* p = state.p.data();
   const BlockLayout& layout = rules.layout();
   const int entities = static_cast<int>(layout.entities.size());
@@ -272,7 +293,7 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
   std::set_union(moved_.begin(), moved_.end(), entered_rows_.begin(), entered_rows_.end(),
                  std::back_inserter(stale_list_));
   for (const std::uint32_t i : stale_list_) moving_stale_[i] = 1;
-  if (stale_list_.empty()) return;
+  if (stale_list_.empty()) return 0;
   moving_rebuilds_ += static_cast<std::int64_t>(stale_list_.size());
   // Re-bin the stale particles at their new reference positions (serial: the
   // grid is shared), then rebuild their rows in parallel chunks.
@@ -282,15 +303,21 @@ void ContactCandidates::rebuild_moving(const State& state, const CollisionRules&
   }
   const std::size_t chunks = (stale_list_.size() + kChunk - 1) / kChunk;
   if (edits_.size() < chunks) edits_.resize(chunks);
-  std::size_t old_entries = 0, new_entries = 0;
-  for (const std::uint32_t i : stale_list_) old_entries += moving_rows_[i].size();
-  chunk_homes(stale_list_, kChunk, part_rows);
-  pool.parallel_items(chunk_home_, [&](int c) {
-    std::vector<RowEdit>& edits = edits_[c];
-    edits.clear();
-    const std::size_t last = std::min(stale_list_.size(), (c + 1) * kChunk);
-    for (std::size_t k = c * kChunk; k < last; ++k) rebuild_row(state, rules, stale_list_[k], edits);
-  });
+  moving_old_entries_ = 0;
+  for (const std::uint32_t i : stale_list_) moving_old_entries_ += moving_rows_[i].size();
+  return static_cast<int>(chunks);
+}
+
+void ContactCandidates::rebuild_moving_chunk(const State& state, const CollisionRules& rules, int c) {
+  std::vector<RowEdit>& edits = edits_[c];
+  edits.clear();
+  const std::size_t last = std::min(stale_list_.size(), (c + 1) * kChunk);
+  for (std::size_t k = c * kChunk; k < last; ++k) rebuild_row(state, rules, stale_list_[k], edits);
+}
+
+void ContactCandidates::finish_moving() {
+  const std::size_t chunks = (stale_list_.size() + kChunk - 1) / kChunk;
+  std::size_t old_entries = moving_old_entries_, new_entries = 0;
   for (const std::uint32_t i : stale_list_) new_entries += moving_rows_[i].size();
   // The edits touch rows that were not rebuilt: each row's set, kept sorted,
   // is the same whatever order the edits come in.

@@ -78,10 +78,13 @@ class ContactCandidates {
   };
   void scan_rows(const State& state, const CollisionRules& rules, bool terrain, bool moving,
                  ThreadPool& pool, const std::vector<int>& part_rows);
-  void rebuild_terrain(const State& state, const TerrainGrid& grid, ThreadPool& pool,
-                       const std::vector<int>& part_rows);
-  void rebuild_moving(const State& state, const CollisionRules& rules, ThreadPool& pool,
-                      const std::vector<int>& part_rows);
+  void rebuild_terrain_chunk(const State& state, const TerrainGrid& grid, int chunk);
+  void finish_terrain();
+  // The moving broad phase's stale rows (the sweep over entities, the grid
+  // brought up to date); returns their chunks.
+  int list_moving(const State& state, const CollisionRules& rules);
+  void rebuild_moving_chunk(const State& state, const CollisionRules& rules, int chunk);
+  void finish_moving();  // the edits to rows kept, the entry count
   // Items [first[k], first[k + 1]) of a list of rows in chunks of `chunk`
   // (ascending) are those whose chunk starts in part k: the homes for
   // ThreadPool::parallel_items.
@@ -100,6 +103,8 @@ class ContactCandidates {
   std::vector<int> block_row_;                // scratch: first row of each block (and the end)
   std::vector<int> block_home_;               // scratch: first block of each part (and the count)
   std::vector<int> chunk_home_;               // scratch: first chunk of each part (chunk_homes)
+  std::vector<int> items_, item_home_;        // scratch: the rebuild job's chunks by home part
+  std::size_t moving_old_entries_ = 0;        // scratch: entries of the stale moving rows before
   std::vector<std::uint32_t> terrain_stale_;  // scratch: the stale terrain rows, ascending
   std::vector<std::int64_t> chunk_delta_;     // scratch: change in entries per chunk of terrain_stale_
   std::vector<std::uint8_t> moving_stale_;   // (moving) scratch: row rebuilt this step (0 between updates)
