@@ -65,15 +65,14 @@ void ContactCandidates::update(const State& state, const CollisionRules& rules,
   const int moving_chunks = moving ? list_moving(state, rules) : 0;
   if (terrain_chunks + moving_chunks > 0) {
     const int parts = static_cast<int>(part_rows.size()) - 1;
-    chunk_homes(terrain_stale_, kTerrainChunk, part_rows);
-    const std::vector<int> terrain_home = chunk_home_;
-    chunk_homes(stale_list_, kChunk, part_rows);
+    chunk_homes(terrain_stale_, kTerrainChunk, part_rows, terrain_home_);
+    chunk_homes(stale_list_, kChunk, part_rows, moving_home_);
     items_.clear();
     item_home_.assign(static_cast<std::size_t>(parts) + 1, 0);
     for (int k = 0; k < parts; ++k) {
       item_home_[k] = static_cast<int>(items_.size());
-      for (int c = terrain_home[k]; c < terrain_home[k + 1]; ++c) items_.push_back(c);
-      for (int c = chunk_home_[k]; c < chunk_home_[k + 1]; ++c) items_.push_back(terrain_chunks + c);
+      for (int c = terrain_home_[k]; c < terrain_home_[k + 1]; ++c) items_.push_back(c);
+      for (int c = moving_home_[k]; c < moving_home_[k + 1]; ++c) items_.push_back(terrain_chunks + c);
     }
     item_home_[parts] = static_cast<int>(items_.size());
     chunk_delta_.assign(static_cast<std::size_t>(terrain_chunks), 0);
@@ -92,23 +91,24 @@ void ContactCandidates::update(const State& state, const CollisionRules& rules,
 }
 
 void ContactCandidates::chunk_homes(const std::vector<std::uint32_t>& rows, std::size_t chunk,
-                                    const std::vector<int>& part_rows) {
+                                    const std::vector<int>& part_rows, std::vector<int>& home) {
   const std::size_t parts = part_rows.size() - 1;
   const int chunks = static_cast<int>((rows.size() + chunk - 1) / chunk);
-  chunk_home_.assign(parts + 1, chunks);
-  chunk_home_[0] = 0;
+  home.assign(parts + 1, chunks);
+  home[0] = 0;
   int c = 0;
   for (std::size_t k = 1; k < parts; ++k) {
     while (c < chunks && static_cast<int>(rows[c * chunk]) < part_rows[k]) ++c;
-    chunk_home_[k] = c;
+    home[k] = c;
   }
 }
 
 // One pass over the positions finds, per block of rows, what the rebuilds
 // need: the stale terrain rows, the rows that moved far enough for their
 // moving row, and the block's piece of each entity's box. (Three passes, one
-// per question, cost a quarter of crowd_100's step.) Blocks are claimed by
-// whichever thread is free; their findings are joined in block order.
+// per question, cost a quarter of crowd_100's step.) Blocks lie within the
+// step's parts and are run first by their part's thread; their findings are
+// joined in block order.
 void ContactCandidates::scan_rows(const State& state, const CollisionRules& rules, bool terrain,
                                   bool moving, ThreadPool& pool, const std::vector<int>& part_rows) {
   const int n = state.moving;

@@ -85,11 +85,10 @@ class ContactCandidates {
   int list_moving(const State& state, const CollisionRules& rules);
   void rebuild_moving_chunk(const State& state, const CollisionRules& rules, int chunk);
   void finish_moving();  // the edits to rows kept, the entry count
-  // Items [first[k], first[k + 1]) of a list of rows in chunks of `chunk`
-  // (ascending) are those whose chunk starts in part k: the homes for
-  // ThreadPool::parallel_items.
-  void chunk_homes(const std::vector<std::uint32_t>& rows, std::size_t chunk,
-                   const std::vector<int>& part_rows);
+  // home[k], home[k + 1]: the chunks (of `chunk` rows of the ascending list
+  // `rows`) that start in part k, the homes for ThreadPool::parallel_items.
+  static void chunk_homes(const std::vector<std::uint32_t>& rows, std::size_t chunk,
+                          const std::vector<int>& part_rows, std::vector<int>& home);
   void rebuild_row(const State& state, const CollisionRules& rules, std::uint32_t i,
                    std::vector<RowEdit>& edits);
 
@@ -102,7 +101,7 @@ class ContactCandidates {
   std::vector<RowScan> scans_;                // scratch: per block of rows
   std::vector<int> block_row_;                // scratch: first row of each block (and the end)
   std::vector<int> block_home_;               // scratch: first block of each part (and the count)
-  std::vector<int> chunk_home_;               // scratch: first chunk of each part (chunk_homes)
+  std::vector<int> terrain_home_, moving_home_;  // scratch: first chunk of each part (chunk_homes)
   std::vector<int> items_, item_home_;        // scratch: the rebuild job's chunks by home part
   std::size_t moving_old_entries_ = 0;        // scratch: entries of the stale moving rows before
   std::vector<std::uint32_t> terrain_stale_;  // scratch: the stale terrain rows, ascending
