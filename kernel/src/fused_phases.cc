@@ -101,25 +101,23 @@ void run_fused_phases(World& world, const RowParts& parts, bool timed, double we
   std::vector<double> piece_seconds(timed ? pieces.size() : 0, 0.0);
   const Clock::time_point start = timed ? Clock::now() : Clock::time_point{};
   world.pool().parallel_items(first_piece, [&](int k) {
-    {
-      const Clock::time_point part_start = timed ? Clock::now() : Clock::time_point{};
-      Laps laps(timed && k == 0);
-      const int e0 = pieces[k].e0, e1 = pieces[k].e1;
-      const int r0 = pieces[k].r0, r1 = pieces[k].r1;
-      react.run(world.layout, e0, e1, st.r, [&](int e) { react_entity(world, e); });
-      laps.lap(first_part[kReact]);
-      remember.run(world.layout, e0, e1, st.m_next, [&](int e) { remember_entity(world, e); });
-      laps.lap(first_part[kRemember]);
-      gather_bond_positions(world.bonds, st, r0, r1);
-      compute_bond_terms(world.bonds, r0, r1);
-      compute_bond_forces(world.bonds, st, r0, r1, st.bond);
-      laps.lap(first_part[kBonds]);
-      compute_contact_forces(world.contacts, st, r0, r1, st.contact);
-      laps.lap(first_part[kContacts]);
-      finite[k] = integrate_rows(st, world.settings.time_step, r0, r1);
-      laps.lap(first_part[kIntegrate]);
-      if (timed) piece_seconds[k] = std::chrono::duration<double>(Clock::now() - part_start).count();
-    }
+    const Clock::time_point piece_start = timed ? Clock::now() : Clock::time_point{};
+    Laps laps(timed && k == 0);
+    const int e0 = pieces[k].e0, e1 = pieces[k].e1;
+    const int r0 = pieces[k].r0, r1 = pieces[k].r1;
+    react.run(world.layout, e0, e1, st.r, [&](int e) { react_entity(world, e); });
+    laps.lap(first_part[kReact]);
+    remember.run(world.layout, e0, e1, st.m_next, [&](int e) { remember_entity(world, e); });
+    laps.lap(first_part[kRemember]);
+    gather_bond_positions(world.bonds, st, r0, r1);
+    compute_bond_terms(world.bonds, r0, r1);
+    compute_bond_forces(world.bonds, st, r0, r1, st.bond);
+    laps.lap(first_part[kBonds]);
+    compute_contact_forces(world.contacts, st, r0, r1, st.contact);
+    laps.lap(first_part[kContacts]);
+    finite[k] = integrate_rows(st, world.settings.time_step, r0, r1);
+    laps.lap(first_part[kIntegrate]);
+    if (timed) piece_seconds[k] = std::chrono::duration<double>(Clock::now() - piece_start).count();
   });
   if (timed) {
     // The first piece's stages, scaled so that they add up to the job's wall

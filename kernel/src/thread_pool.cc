@@ -87,7 +87,7 @@ void ThreadPool::parallel_items(int n, const std::function<void(int)>& fn) {
   if (n <= 0) return;
   const int ranges = std::min(n, size());
   std::vector<int> first(static_cast<std::size_t>(ranges) + 1);
-  for (int r = 0; r <= ranges; ++r) first[r] = part_range(n, ranges, std::min(r, ranges - 1)).first;
+  for (int r = 0; r < ranges; ++r) first[r] = part_range(n, ranges, r).first;
   first[ranges] = n;
   parallel_items(first, fn);
 }
