@@ -296,33 +296,41 @@ int ContactCandidates::list_moving(const State& state, const CollisionRules& rul
   if (stale_list_.empty()) return 0;
   moving_rebuilds_ += static_cast<std::int64_t>(stale_list_.size());
   // Re-bin the stale particles at their new reference positions (serial: the
-  // grid is shared), then rebuild their rows in parallel chunks.
+  // grid is shared), then rebuild their rows in parallel chunks (which also
+  // move their reference positions: only scan_rows reads them).
   for (const std::uint32_t i : stale_list_) {
-    moving_ref_.col(i) = state.p.col(i);
     if (gridded(rules, layout.owner[i])) grid_.place(i, p + 3 * static_cast<std::size_t>(i));
   }
   const std::size_t chunks = (stale_list_.size() + kChunk - 1) / kChunk;
   if (edits_.size() < chunks) edits_.resize(chunks);
-  moving_old_entries_ = 0;
-  for (const std::uint32_t i : stale_list_) moving_old_entries_ += moving_rows_[i].size();
   return static_cast<int>(chunks);
 }
 
 void ContactCandidates::rebuild_moving_chunk(const State& state, const CollisionRules& rules, int c) {
-  std::vector<RowEdit>& edits = edits_[c];
-  edits.clear();
+  ChunkEdits& chunk = edits_[c];
+  chunk.edits.clear();
+  chunk.old_entries = chunk.new_entries = 0;
   const std::size_t last = std::min(stale_list_.size(), (c + 1) * kChunk);
-  for (std::size_t k = c * kChunk; k < last; ++k) rebuild_row(state, rules, stale_list_[k], edits);
+  for (std::size_t k = c * kChunk; k < last; ++k) {
+    const std::uint32_t i = stale_list_[k];
+    chunk.old_entries += moving_rows_[i].size();
+    moving_ref_.col(i) = state.p.col(i);
+    rebuild_row(state, rules, i, chunk.edits);
+    chunk.new_entries += moving_rows_[i].size();
+  }
 }
 
 void ContactCandidates::finish_moving() {
   const std::size_t chunks = (stale_list_.size() + kChunk - 1) / kChunk;
-  std::size_t old_entries = moving_old_entries_, new_entries = 0;
-  for (const std::uint32_t i : stale_list_) new_entries += moving_rows_[i].size();
+  std::size_t old_entries = 0, new_entries = 0;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    old_entries += edits_[c].old_entries;
+    new_entries += edits_[c].new_entries;
+  }
   // The edits touch rows that were not rebuilt: each row's set, kept sorted,
   // is the same whatever order the edits come in.
   for (std::size_t c = 0; c < chunks; ++c) {
-    for (const RowEdit& ed : edits_[c]) {
+    for (const RowEdit& ed : edits_[c].edits) {
       std::vector<std::uint32_t>& row = moving_rows_[ed.row];
       const auto it = std::lower_bound(row.begin(), row.end(), ed.j);
       const bool present = it != row.end() && *it == ed.j;
@@ -351,7 +359,7 @@ std::size_t ContactCandidates::bytes() const {
          s.boxes.capacity() * sizeof(BoxPiece);
   }
   b += chunk_delta_.capacity() * sizeof(std::int64_t);
-  for (const auto& e : edits_) b += sizeof(e) + e.capacity() * sizeof(RowEdit);
+  for (const auto& e : edits_) b += sizeof(e) + e.edits.capacity() * sizeof(RowEdit);
   return b + grid_.bytes() + nearness_.bytes();
 }
 

@@ -103,13 +103,18 @@ class ContactCandidates {
   std::vector<int> block_home_;               // scratch: first block of each part (and the count)
   std::vector<int> terrain_home_, moving_home_;  // scratch: first chunk of each part (chunk_homes)
   std::vector<int> items_, item_home_;        // scratch: the rebuild job's chunks by home part
-  std::size_t moving_old_entries_ = 0;        // scratch: entries of the stale moving rows before
   std::vector<std::uint32_t> terrain_stale_;  // scratch: the stale terrain rows, ascending
   std::vector<std::int64_t> chunk_delta_;     // scratch: change in entries per chunk of terrain_stale_
   std::vector<std::uint8_t> moving_stale_;   // (moving) scratch: row rebuilt this step (0 between updates)
   std::vector<std::uint32_t> moved_, entered_rows_;  // scratch: rows to merge into stale_list_
   std::vector<std::uint32_t> stale_list_;    // scratch: the stale moving rows, ascending
-  std::vector<std::vector<RowEdit>> edits_;  // scratch: edits per chunk of stale_list_
+  // A chunk of stale_list_'s rebuild: its edits to other rows, and the
+  // entries of its rows before and after.
+  struct ChunkEdits {
+    std::vector<RowEdit> edits;
+    std::size_t old_entries = 0, new_entries = 0;
+  };
+  std::vector<ChunkEdits> edits_;            // scratch: per chunk of stale_list_
   bool gridded(const CollisionRules& rules, int e) const {
     return !rules.scans_own(e) || nearness_.near(e);
   }

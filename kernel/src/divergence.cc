@@ -1,6 +1,5 @@
 #include "divergence.h"
 
-#include <atomic>
 #include <cmath>
 #include <algorithm>
 #include <cstdio>
@@ -27,12 +26,10 @@ std::string divergence_cause(World& world) {
                         divergence_cause(world));
 }
 
-void check_runaway_stretch(World& world) {
+const std::vector<double>* runaway_limits(World& world) {
   const BondRows& bonds = world.bonds;
-  const State& st = world.state;
-  const int n = st.moving;
   const double factor = world.settings.runaway_stretch;
-  if (bonds.pairs() == 0 || !(factor > 0.0)) return;
+  if (bonds.pairs() == 0 || !(factor > 0.0)) return nullptr;
   MethodScratch& s = method_scratch(world);
   if (s.stretch_limit_sq.size() != bonds.pairs() || s.stretch_factor != factor) {
     s.stretch_limit_sq.resize(bonds.pairs());
@@ -42,41 +39,67 @@ void check_runaway_stretch(World& world) {
       s.stretch_limit_sq[k] = lim * lim;
     }
   }
-  // Each part of the pool finds its lowest failing row; the lowest of them
-  // is reported, whatever the thread count.
-  std::atomic<int> lowest{n};
-  world.pool().parallel_for(n, [&](int begin, int end) {
-    for (int i = begin; i < end && i < lowest.load(std::memory_order_relaxed); ++i) {
-      for (std::uint32_t k = bonds.row_pairs[i]; k < bonds.row_pairs[i + 1]; ++k) {
-        const int j = static_cast<int>(bonds.pair_j[k]);
-        const double dx = st.p(0, j) - st.p(0, i), dy = st.p(1, j) - st.p(1, i), dz = st.p(2, j) - st.p(2, i);
-        if (dx * dx + dy * dy + dz * dz > s.stretch_limit_sq[k]) {
-          int cur = lowest.load();
-          while (i < cur && !lowest.compare_exchange_weak(cur, i)) {
-          }
-          return;
-        }
-      }
+  return &s.stretch_limit_sq;
+}
+
+int first_runaway_row(const World& world, const std::vector<double>& limit_sq, int begin, int end) {
+  const BondRows& bonds = world.bonds;
+  const Eigen::Matrix3Xd& p = world.state.p;
+  for (int i = begin; i < end; ++i) {
+    for (std::uint32_t k = bonds.row_pairs[i]; k < bonds.row_pairs[i + 1]; ++k) {
+      const int j = static_cast<int>(bonds.pair_j[k]);
+      const double dx = p(0, j) - p(0, i), dy = p(1, j) - p(1, i), dz = p(2, j) - p(2, i);
+      if (dx * dx + dy * dy + dz * dz > limit_sq[k]) return i;
     }
-  }, 4096);
-  const int i = lowest.load();
-  if (i >= n) return;
+  }
+  return end;
+}
+
+void fail_runaway(World& world, int i) {
+  const BondRows& bonds = world.bonds;
+  const State& st = world.state;
+  const std::vector<double>& limit_sq = *runaway_limits(world);
+  std::string what = "a runaway bond";
   for (std::uint32_t k = bonds.row_pairs[i]; k < bonds.row_pairs[i + 1]; ++k) {
     const int j = static_cast<int>(bonds.pair_j[k]);
-    const double len = (st.p.col(j) - st.p.col(i)).norm();
-    if (len * len <= s.stretch_limit_sq[k]) continue;
+    // The test of first_runaway_row, term for term.
+    const double dx = st.p(0, j) - st.p(0, i), dy = st.p(1, j) - st.p(1, i), dz = st.p(2, j) - st.p(2, i);
+    if (!(dx * dx + dy * dy + dz * dz > limit_sq[k])) continue;
+    const double len = std::sqrt(dx * dx + dy * dy + dz * dz);
     char buf[256];
     std::snprintf(buf, sizeof buf, "its bond to particle %d is %.4g long (rest length %.4g): runaway stretch",
                   j - world.layout.entity_of(i).block.first, len, std::sqrt(bonds.pair_rest_sq[k]));
-    // Reported as found after the step that made it.
-    --world.step_count;
-    try {
-      fail_diverged(world, i, buf);
-    } catch (...) {
-      ++world.step_count;
-      throw;
-    }
+    what = buf;
+    break;
   }
+  // Reported as found after the step that made it.
+  --world.step_count;
+  try {
+    fail_diverged(world, i, what);
+  } catch (...) {
+    ++world.step_count;
+    throw;
+  }
+}
+
+void check_runaway_stretch(World& world) {
+  const std::vector<double>* limits = runaway_limits(world);
+  if (!limits) return;
+  // Each part finds its lowest failing row; the lowest of them is reported,
+  // whatever the thread count.
+  const int n = world.state.moving;
+  const int parts = std::clamp(n / 1024, 1, world.pool().size());
+  std::vector<int> lowest(static_cast<std::size_t>(parts), n);
+  world.pool().parallel_for(parts, [&](int b, int e) {
+    for (int k = b; k < e; ++k) {
+      const int first = static_cast<int>(static_cast<long long>(n) * k / parts);
+      const int last = static_cast<int>(static_cast<long long>(n) * (k + 1) / parts);
+      const int i = first_runaway_row(world, *limits, first, last);
+      lowest[k] = i < last ? i : n;
+    }
+  }, 1);
+  const int i = *std::min_element(lowest.begin(), lowest.end());
+  if (i < n) fail_runaway(world, i);
 }
 
 double largest_bond_stretch(const World& world) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "world.h"
 
@@ -31,6 +32,16 @@ std::string divergence_cause(World& world);
 /// Throws SimulationError naming the lowest particle of a bond longer than
 /// settings.runaway_stretch (L + 1) in the current positions (0: no check).
 void check_runaway_stretch(World& world);
+
+/// The pieces of that check, for a step that runs it inside its own job:
+/// the runaway length^2 of each bond pair (cached), or null when the check
+/// is off; the lowest row in [begin, end) with a runaway bond, or end (a
+/// row's bonds stay within its entity: rows cut at entity boundaries are
+/// checked apart); and the error for row i, reported as found after the
+/// step that made it.
+const std::vector<double>* runaway_limits(World& world);
+int first_runaway_row(const World& world, const std::vector<double>& limit_sq, int begin, int end);
+[[noreturn]] void fail_runaway(World& world, int i);
 
 /// max over the bond pairs of | |p_j - p_i| - rest length | in the current positions.
 double largest_bond_stretch(const World& world);

@@ -64,8 +64,11 @@ void EntityNearness::sweep(const CollisionRules& rules, double enter_gap, double
       const int f = order_[k2];
       const double* bf = &box_[6 * static_cast<std::size_t>(f)];
       if (bf[0] - be[3] >= leave_gap) break;  // every later box starts further right
+      // Gap along z, then y, then x: boxes that overlap in x are mostly far
+      // apart in z (a crowd in rows), and a gap past the larger threshold
+      // on one axis settles the pair.
       double gap2 = 0.0;
-      for (int a = 0; a < 3; ++a) {
+      for (int a = 2; a >= 0 && gap2 < leave_gap * leave_gap; --a) {
         const double g = std::max({0.0, bf[a] - be[3 + a], be[a] - bf[3 + a]});
         gap2 += g * g;
       }

@@ -105,7 +105,6 @@ void step(World& world) {
     return;
   }
   paper_step(world);
-  if (world.step_count % kStretchCheckEvery == 0) check_runaway_stretch(world);
 }
 
 namespace {
@@ -149,14 +148,28 @@ void run_phases_one_by_one(World& world, bool timed) {
 void paper_step(World& world) {
   State& st = world.state;
   const bool timed = timed_step(world);
+  const bool check_stretch = (world.step_count + 1) % kStretchCheckEvery == 0;
   const RowParts& parts = world.row_parts();
+  int runaway = st.moving;  // lowest row with a runaway bond (aligned path)
   if (parts.aligned) {
-    // Candidates first (C needs them), then every other phase in one job per part.
+    // Candidates first (C needs them), then every other phase in one job per
+    // part, then the commit, with the runaway check of the part's rows on
+    // the same core (its bonds stay within the part).
     update_candidates(world);
     run_fused_phases(world, parts, timed, kProfileWeight);
+    const std::vector<double>* limits = check_stretch ? runaway_limits(world) : nullptr;
+    std::vector<int> part_runaway(static_cast<std::size_t>(parts.parts), st.moving);
     world.pool().parallel_for(parts.parts, [&](int b, int e) {
-      for (int k = b; k < e; ++k) st.commit_rows(parts.row_begin[k], parts.row_begin[k + 1]);
+      for (int k = b; k < e; ++k) {
+        const int first = parts.row_begin[k], last = parts.row_begin[k + 1];
+        st.commit_rows(first, last);
+        if (limits) {
+          const int i = first_runaway_row(world, *limits, first, last);
+          if (i < last) part_runaway[k] = i;
+        }
+      }
     }, 1);
+    runaway = *std::min_element(part_runaway.begin(), part_runaway.end());
   } else {
     run_phases_one_by_one(world, timed);
     world.pool().parallel_for(st.moving, [&](int b, int e) { st.commit_rows(b, e); }, 4096);
@@ -167,6 +180,8 @@ void paper_step(World& world) {
   world.profile.pair_evaluations +=
       static_cast<std::int64_t>(world.bonds.entries() + world.contacts.entries());
   world.profile.contact_evaluations += static_cast<std::int64_t>(world.contacts.entries());
+  if (runaway < st.moving) fail_runaway(world, runaway);
+  if (check_stretch && !parts.aligned) check_runaway_stretch(world);
 }
 
 void run(World& world, std::int64_t count) {

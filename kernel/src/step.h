@@ -34,7 +34,8 @@ void evaluate_memory(World& world);
 /// a non-finite result or a runaway bond.
 void step(World& world);
 
-/// The paper's step: v' = ((d v + B) + C) + R, p' = p + t v', m' = M(p, m).
+/// The paper's step: v' = ((d v + B) + C) + R, p' = p + t v', m' = M(p, m); every
+/// kStretchCheckEvery steps, the runaway-stretch check of the new positions.
 void paper_step(World& world);
 
 /// `count` steps.

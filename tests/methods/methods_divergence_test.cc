@@ -51,5 +51,28 @@ TEST(MethodsDivergence, RunawayStretchIsReported) {
   EXPECT_NE(message.find("below the predicted stability limit"), std::string::npos) << message;
 }
 
+// With the rows cut into parts (1 or 2 threads: each part checks its rows in
+// the commit job) or not (3 threads for two entities: one job for all), the
+// lowest particle with a runaway bond is reported at the same step.
+TEST(MethodsDivergence, RunawayStretchNamesTheLowestParticleForAnyThreadCount) {
+  std::string first_message;
+  for (const int threads : {1, 2, 3}) {
+    auto w = shipped_world("two_inchworms.toml");
+    w->set_threads(threads);
+    ASSERT_EQ(w->row_parts().aligned, threads < 3);
+    run(*w, 3);
+    const Block second = w->layout.entities[1].block;
+    w->state.p(1, second.first + 30) += 1e5;  // the later entity first...
+    w->state.p(1, 40) += 1e5;                 // ...and the first: its particle is reported
+    std::string message;
+    ASSERT_FALSE(runs_stably(*w, kStretchCheckEvery, &message));
+    EXPECT_NE(message.find("runaway stretch"), std::string::npos) << message;
+    EXPECT_NE(message.find("step 8: entity '" + w->layout.entities[0].name + "'"), std::string::npos) << message;
+    EXPECT_EQ(w->step_count, kStretchCheckEvery);
+    if (threads == 1) first_message = message;
+    EXPECT_EQ(message, first_message) << threads << " threads";
+  }
+}
+
 }  // namespace
 }  // namespace sixmat::testing
