@@ -35,6 +35,8 @@ class EntityNearness {
   std::vector<double> box_;  // (6 x entities) lo x, y, z, hi x, y, z
   std::vector<std::uint8_t> near_, was_near_;  // (entities)
   std::vector<int> order_;                     // entities that meet others, by lo x (kept between updates)
+  std::vector<double> sorted_[6];              // scratch: (order_) box bounds in sweep order
+  std::vector<double> threshold2_;             // scratch: (order_) each one's gap^2 to be near
 };
 
 }  // namespace sixmat
