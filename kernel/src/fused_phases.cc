@@ -59,13 +59,18 @@ struct Piece {
   int e0, e1, r0, r1, home;
 };
 
-// Each part cut into up to kPiecesPerPart pieces of about equal rows, at
-// entity boundaries, in row order; first[k] is part k's first piece. A
-// thread runs its own part's pieces, then what is left of the other's: the
-// parts' cut follows the cores' speed only every kProfileEvery steps, and a
-// core slowed down (another tenant on its physical core) in between would
-// leave the other waiting.
-constexpr int kPiecesPerPart = 4;
+// Each part cut into pieces of about kRowsPerPiece rows (at least
+// kMinPieces), at entity boundaries, in row order; first[k] is part k's
+// first piece. A thread runs its own part's pieces, then what is left of the
+// other's: the parts' cut follows the cores' speed only every kProfileEvery
+// steps, and a core slowed down (another tenant on its physical core) in
+// between would leave the other waiting. Measured on 2 threads: crowd_100
+// (3,100 rows a part) ran best at 4 pieces a part (8 or 16: 4 - 9% slower),
+// crowd_1000 (35,000) at 32 (4 - 5% faster than 4: the wait for the last
+// piece is shorter).
+constexpr int kRowsPerPiece = 800;
+constexpr int kMinPieces = 4;
+constexpr int kMaxPieces = 64;
 void cut_pieces(const BlockLayout& layout, const RowParts& parts, std::vector<Piece>& pieces,
                 std::vector<int>& first) {
   pieces.clear();
@@ -73,12 +78,13 @@ void cut_pieces(const BlockLayout& layout, const RowParts& parts, std::vector<Pi
   for (int k = 0; k < parts.parts; ++k) {
     first[k] = static_cast<int>(pieces.size());
     const int e_end = parts.entity_begin[k + 1], rows = parts.row_begin[k + 1] - parts.row_begin[k];
+    const int count = std::clamp(rows / kRowsPerPiece, kMinPieces, kMaxPieces);
     int e = parts.entity_begin[k];
-    for (int q = 0; q < kPiecesPerPart && e < e_end; ++q) {
+    for (int q = 0; q < count && e < e_end; ++q) {
       // Entities until the piece's share of rows is reached (the last takes the rest).
-      const int goal = parts.row_begin[k] + static_cast<int>(static_cast<long long>(rows) * (q + 1) / kPiecesPerPart);
+      const int goal = parts.row_begin[k] + static_cast<int>(static_cast<long long>(rows) * (q + 1) / count);
       const int e_start = e;
-      while (e < e_end && (q == kPiecesPerPart - 1 || layout.entities[e].block.first < goal || e == e_start)) ++e;
+      while (e < e_end && (q == count - 1 || layout.entities[e].block.first < goal || e == e_start)) ++e;
       const int r0 = layout.entities[e_start].block.first;
       const int r1 = e < e_end ? layout.entities[e].block.first : parts.row_begin[k + 1];
       pieces.push_back({e_start, e, r0, r1, k});
