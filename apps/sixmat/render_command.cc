@@ -184,9 +184,8 @@ int render_world(const Args& args, const std::string& file, const viz::PictureSp
   }
   viz::RunRecorder recorder(world, spec);
   Meter meter(!quiet, "step");
-  Stepper stepper(world);  // the recorder only reads the state between steps
   for (long long s = 0; s < steps; ++s) {
-    stepper.step();
+    step(world);
     recorder.after_step(world);
     if ((s & 63) == 0 || s + 1 == steps)
       meter(static_cast<int>(std::min<long long>(s + 1, 1 << 30)),

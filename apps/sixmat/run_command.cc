@@ -217,10 +217,8 @@ int run_world(LoadedWorld& lw, const RunPlan& plan, const ResumePoint* resume) {
       trajectory->write_frame(world);
     }
     if (checkpointer && steps == 0) save_checkpoint();
-    // Between steps the outputs and checkpoints only read the state.
-    Stepper stepper(world);
     for (std::int64_t s = 0; s < steps; ++s) {
-      stepper.step();
+      step(world);
       const bool stop = interrupt_requested();
       const bool last = s + 1 == steps;
       const bool on_schedule = world.step_count % every == 0;

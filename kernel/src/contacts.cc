@@ -32,7 +32,6 @@ bool moved(const double* x, const double* ref, double limit2) { return !(sq_dist
 void ContactCandidates::init(const State& state, double skin) {
   skin_ = skin;
   first_ = true;
-  scanned_ahead_ = false;
   terrain_ref_.setZero(3, state.moving);
   moving_ref_.setZero(3, state.moving);
   terrain_rows_.assign(state.moving, {});
@@ -57,12 +56,7 @@ void ContactCandidates::update(const State& state, const CollisionRules& rules,
                                const TerrainGrid& grid, ThreadPool& pool, const std::vector<int>& part_rows) {
   const bool terrain = grid.count() > 0, moving = rules.any_may_hit_moving();
   if (first_ && moving) nearness_.init(static_cast<int>(rules.layout().entities.size()));
-  if (!scanned_ahead_) {
-    plan_scan(rules, grid, part_rows);
-    pool.parallel_items(block_home_, [&](int blk) { scan_block(state, rules, blk); });
-  }
-  scanned_ahead_ = false;
-  join_scans(moving);
+  scan_rows(state, rules, terrain, moving, pool, part_rows);
   // Both kinds of stale rows are rebuilt in one job (a hand-over less per
   // step): chunks of the lists, each homed on the part of its first row,
   // which balances the threads however the stale rows lie (fast entities
@@ -114,11 +108,15 @@ void ContactCandidates::chunk_homes(const std::vector<std::uint32_t>& rows, std:
 // moving row, and the block's piece of each entity's box. (Three passes, one
 // per question, cost a quarter of crowd_100's step.) Blocks lie within the
 // step's parts and are run first by their part's thread; their findings are
-// joined in block order, so they never depend on the parts.
-void ContactCandidates::plan_scan(const CollisionRules& rules, const TerrainGrid& grid,
-                                  const std::vector<int>& part_rows) {
-  scan_terrain_ = grid.count() > 0;
-  scan_moving_ = rules.any_may_hit_moving();
+// joined in block order.
+void ContactCandidates::scan_rows(const State& state, const CollisionRules& rules, bool terrain,
+                                  bool moving, ThreadPool& pool, const std::vector<int>& part_rows) {
+  const int n = state.moving;
+  const double* p = state.p.data();
+  const double terrain_limit2 = (0.9 * skin_) * (0.9 * skin_);
+  const double moving_limit = kMovingFraction * skin_;
+  const double moving_limit2 = moving_limit * moving_limit;
+  const BlockLayout& layout = rules.layout();
   // Blocks of kScanBlock rows within each part (a part's blocks are its home's).
   const int parts = static_cast<int>(part_rows.size()) - 1;
   block_row_.clear();
@@ -129,94 +127,75 @@ void ContactCandidates::plan_scan(const CollisionRules& rules, const TerrainGrid
   }
   const int blocks = static_cast<int>(block_row_.size());
   block_home_[parts] = blocks;
-  block_row_.push_back(part_rows[parts]);
+  block_row_.push_back(n);
   if (static_cast<int>(scans_.size()) < blocks) scans_.resize(blocks);
-}
-
-void ContactCandidates::scan_block(const State& state, const CollisionRules& rules, int blk) {
-  const double* p = state.p.data();
-  const double terrain_limit2 = (0.9 * skin_) * (0.9 * skin_);
-  const double moving_limit = kMovingFraction * skin_;
-  const double moving_limit2 = moving_limit * moving_limit;
-  const bool first = first_, terrain = scan_terrain_, moving = scan_moving_;
-  const int* owner = rules.layout().owner.data();
+  const bool first = first_;
+  const int* owner = layout.owner.data();
   const std::uint8_t* with_terrain = rules.with_terrain_rows();
   const std::uint8_t* meets_moving = rules.meets_moving_rows();
   const double* terrain_ref = terrain_ref_.data();
   const double* moving_ref = moving_ref_.data();
-  RowScan& scan = scans_[blk];
-  const int begin = block_row_[blk], end = std::min(block_row_[blk + 1], begin + kScanBlock);
-  // Lists written by index, a row kept by adding its test (no branch on
-  // the test: which rows moved is not predictable).
-  scan.terrain.resize(static_cast<std::size_t>(end - begin));
-  scan.moved.resize(static_cast<std::size_t>(end - begin));
-  scan.boxes.clear();
-  std::uint32_t* terrain_list = scan.terrain.data();
-  std::uint32_t* moved_list = scan.moved.data();
-  std::size_t terrain_count = 0, moved_count = 0;
-  // Entity by entity (what depends on the entity is looked up once).
-  for (int i0 = begin; i0 < end;) {
-    const int e = owner[i0];
-    int i1 = i0 + 1;
-    while (i1 < end && owner[i1] == e) ++i1;
-    if (moving && rules.meets_others(e)) {  // boxes only for entities in the sweep
-      BoxPiece piece{e, {p[3 * i0], p[3 * i0 + 1], p[3 * i0 + 2]}, {p[3 * i0], p[3 * i0 + 1], p[3 * i0 + 2]}, true};
-      bool finite = true;
-      for (int i = i0; i < i1; ++i) {
-        for (int a = 0; a < 3; ++a) {
-          const double x = p[3 * static_cast<std::size_t>(i) + a];
-          finite = finite && std::isfinite(x);
-          piece.lo[a] = std::min(piece.lo[a], x);
-          piece.hi[a] = std::max(piece.hi[a], x);
+  pool.parallel_items(block_home_, [&](int blk) {
+    RowScan& scan = scans_[blk];
+    const int begin = block_row_[blk], end = std::min(block_row_[blk + 1], begin + kScanBlock);
+    // Lists written by index, a row kept by adding its test (no branch on
+    // the test: which rows moved is not predictable).
+    scan.terrain.resize(static_cast<std::size_t>(end - begin));
+    scan.moved.resize(static_cast<std::size_t>(end - begin));
+    scan.boxes.clear();
+    std::uint32_t* terrain_list = scan.terrain.data();
+    std::uint32_t* moved_list = scan.moved.data();
+    std::size_t terrain_count = 0, moved_count = 0;
+    // Entity by entity (what depends on the entity is looked up once).
+    for (int i0 = begin; i0 < end;) {
+      const int e = owner[i0];
+      int i1 = i0 + 1;
+      while (i1 < end && owner[i1] == e) ++i1;
+      if (moving && rules.meets_others(e)) {  // boxes only for entities in the sweep
+        BoxPiece piece{e, {p[3 * i0], p[3 * i0 + 1], p[3 * i0 + 2]}, {p[3 * i0], p[3 * i0 + 1], p[3 * i0 + 2]}, true};
+        bool finite = true;
+        for (int i = i0; i < i1; ++i) {
+          for (int a = 0; a < 3; ++a) {
+            const double x = p[3 * static_cast<std::size_t>(i) + a];
+            finite = finite && std::isfinite(x);
+            piece.lo[a] = std::min(piece.lo[a], x);
+            piece.hi[a] = std::max(piece.hi[a], x);
+          }
+        }
+        piece.finite = finite;
+        scan.boxes.push_back(piece);
+      }
+      if (terrain) {
+        for (int i = i0; i < i1; ++i) {
+          const std::size_t c = 3 * static_cast<std::size_t>(i);
+          terrain_list[terrain_count] = static_cast<std::uint32_t>(i);
+          terrain_count += (with_terrain[i] != 0) & (first | moved(p + c, terrain_ref + c, terrain_limit2));
         }
       }
-      piece.finite = finite;
-      scan.boxes.push_back(piece);
-    }
-    if (terrain) {
-      for (int i = i0; i < i1; ++i) {
-        const std::size_t c = 3 * static_cast<std::size_t>(i);
-        terrain_list[terrain_count] = static_cast<std::uint32_t>(i);
-        terrain_count += (with_terrain[i] != 0) & (first | moved(p + c, terrain_ref + c, terrain_limit2));
+      // Rows only of entities in the moving broad phase last step (own pairs,
+      // or in the grid; near() is still last step's): one that joins it now
+      // rebuilds all its rows.
+      if (moving && (first || rules.has_own(e) || gridded(rules, e))) {
+        for (int i = i0; i < i1; ++i) {
+          const std::size_t c = 3 * static_cast<std::size_t>(i);
+          moved_list[moved_count] = static_cast<std::uint32_t>(i);
+          moved_count += (meets_moving[i] != 0) & (first | moved(p + c, moving_ref + c, moving_limit2));
+        }
       }
+      i0 = i1;
     }
-    // Rows only of entities in the moving broad phase last step (own pairs,
-    // or in the grid; near() is still last step's): one that joins it now
-    // rebuilds all its rows.
-    if (moving && (first || rules.has_own(e) || gridded(rules, e))) {
-      for (int i = i0; i < i1; ++i) {
-        const std::size_t c = 3 * static_cast<std::size_t>(i);
-        moved_list[moved_count] = static_cast<std::uint32_t>(i);
-        moved_count += (meets_moving[i] != 0) & (first | moved(p + c, moving_ref + c, moving_limit2));
-      }
-    }
-    i0 = i1;
-  }
-  scan.terrain.resize(terrain_count);
-  scan.moved.resize(moved_count);
-}
-
-void ContactCandidates::join_scans(bool moving) {
+    scan.terrain.resize(terrain_count);
+    scan.moved.resize(moved_count);
+  });
   terrain_stale_.clear();
   moved_.clear();
   if (moving) nearness_.clear_boxes();
-  const int blocks = static_cast<int>(block_row_.size()) - 1;
   for (int blk = 0; blk < blocks; ++blk) {
     const RowScan& scan = scans_[blk];
     terrain_stale_.insert(terrain_stale_.end(), scan.terrain.begin(), scan.terrain.end());
     moved_.insert(moved_.end(), scan.moved.begin(), scan.moved.end());
     for (const BoxPiece& b : scan.boxes) nearness_.widen(b.entity, b.lo, b.hi, b.finite);
   }
-}
-
-void ContactCandidates::scan_ahead_begin(const CollisionRules& rules, const TerrainGrid& grid,
-                                         const std::vector<int>& part_rows) {
-  plan_scan(rules, grid, part_rows);
-  scanned_ahead_ = true;
-}
-
-void ContactCandidates::scan_ahead_part(const State& state, const CollisionRules& rules, int part) {
-  for (int blk = block_home_[part]; blk < block_home_[part + 1]; ++blk) scan_block(state, rules, blk);
 }
 
 void ContactCandidates::rebuild_terrain_chunk(const State& state, const TerrainGrid& grid, int c) {
@@ -301,7 +280,7 @@ int ContactCandidates::list_moving(const State& state, const CollisionRules& rul
       }
     }
   }
-  // The stale rows: those that moved kMovingFraction skin (scan_block) of
+  // The stale rows: those that moved kMovingFraction skin (scan_rows) of
   // entities in the moving broad phase (own pairs, or in the grid), and the
   // rows of entities that joined the grid; ascending.
   stale_list_.clear();
@@ -318,7 +297,7 @@ int ContactCandidates::list_moving(const State& state, const CollisionRules& rul
   moving_rebuilds_ += static_cast<std::int64_t>(stale_list_.size());
   // Re-bin the stale particles at their new reference positions (serial: the
   // grid is shared), then rebuild their rows in parallel chunks (which also
-  // move their reference positions: only scan_block reads them).
+  // move their reference positions: only scan_rows reads them).
   for (const std::uint32_t i : stale_list_) {
     if (gridded(rules, layout.owner[i])) grid_.place(i, p + 3 * static_cast<std::size_t>(i));
   }

@@ -45,17 +45,6 @@ class ContactCandidates {
   void update(const State& state, const CollisionRules& rules, const TerrainGrid& grid,
               ThreadPool& pool, const std::vector<int>& part_rows);
 
-  /// The pass over the positions that update() begins with, made ahead by
-  /// the step before, in its last job, while each part's new positions are
-  /// in its core's cache: scan_ahead_begin before that job (with the parts
-  /// it runs), scan_ahead_part(k) within it for every part k once the
-  /// part's rows of p are final. The next update() uses the pass instead of
-  /// making its own, so p must not change in between (Stepper, step.h);
-  /// drop_scan_ahead() makes update() scan again.
-  void scan_ahead_begin(const CollisionRules& rules, const TerrainGrid& grid, const std::vector<int>& part_rows);
-  void scan_ahead_part(const State& state, const CollisionRules& rules, int part);
-  void drop_scan_ahead() { scanned_ahead_ = false; }
-
   const std::vector<std::uint32_t>& moving_row(int i) const { return moving_rows_[i]; }
   const std::vector<std::uint32_t>& terrain_row(int i) const { return terrain_rows_[i]; }
   double skin() const { return skin_; }
@@ -87,11 +76,8 @@ class ContactCandidates {
     std::vector<std::uint32_t> moved;    // rows of the moving broad phase that moved far enough
     std::vector<BoxPiece> boxes;         // the block's piece of each entity's box
   };
-  // The pass over the positions: blocks planned on the parts, each block
-  // scanned alone, the findings joined in block order.
-  void plan_scan(const CollisionRules& rules, const TerrainGrid& grid, const std::vector<int>& part_rows);
-  void scan_block(const State& state, const CollisionRules& rules, int block);
-  void join_scans(bool moving);
+  void scan_rows(const State& state, const CollisionRules& rules, bool terrain, bool moving,
+                 ThreadPool& pool, const std::vector<int>& part_rows);
   void rebuild_terrain_chunk(const State& state, const TerrainGrid& grid, int chunk);
   void finish_terrain();
   // The moving broad phase's stale rows (the sweep over entities, the grid
@@ -108,8 +94,6 @@ class ContactCandidates {
 
   double skin_ = 0.5;
   bool first_ = true;
-  bool scan_terrain_ = false, scan_moving_ = false;  // what the planned pass looks for
-  bool scanned_ahead_ = false;                       // scans_ hold this step's pass already
   Eigen::Matrix3Xd terrain_ref_;  // (3 x moving) position when each terrain row was built
   Eigen::Matrix3Xd moving_ref_;   // (3 x moving) position when each moving row was rebuilt
   std::vector<std::vector<std::uint32_t>> terrain_rows_;  // (moving) ascending global j

@@ -1,7 +1,6 @@
 #include "step.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -98,30 +97,14 @@ void evaluate_memory(World& world) {
                   [&](int e) { remember_entity(world, e); });
 }
 
-namespace {
-
-// Substep with k = 1 is the paper's step; the other methods are integrator.h's.
-bool paper_method(const World& world) {
-  return world.settings.method == Method::Paper ||
-         (world.settings.method == Method::Substep && world.settings.substeps == 1);
-}
-
-}  // namespace
-
 void step(World& world) {
-  if (paper_method(world)) {
-    paper_step(world);
-  } else {
+  // The other methods (integrator.h); substep with k = 1 is the paper's step.
+  if (world.settings.method != Method::Paper &&
+      !(world.settings.method == Method::Substep && world.settings.substeps == 1)) {
     advance_one_T(world);
+    return;
   }
-}
-
-void Stepper::step() {
-  if (paper_method(world_)) {
-    paper_step(world_, true);
-  } else {
-    advance_one_T(world_);
-  }
+  paper_step(world);
 }
 
 namespace {
@@ -162,7 +145,7 @@ void run_phases_one_by_one(World& world, bool timed) {
 
 }  // namespace
 
-void paper_step(World& world, bool scan_ahead) {
+void paper_step(World& world) {
   State& st = world.state;
   const bool timed = timed_step(world);
   const bool check_stretch = (world.step_count + 1) % kStretchCheckEvery == 0;
@@ -171,40 +154,21 @@ void paper_step(World& world, bool scan_ahead) {
   if (parts.aligned) {
     // Candidates first (C needs them), then every other phase in one job per
     // part, then the commit, with the runaway check of the part's rows on
-    // the same core (its bonds stay within the part) and, for a Stepper,
-    // the next step's pass over them.
+    // the same core (its bonds stay within the part).
     update_candidates(world);
     run_fused_phases(world, parts, timed, kProfileWeight);
     const std::vector<double>* limits = check_stretch ? runaway_limits(world) : nullptr;
     std::vector<int> part_runaway(static_cast<std::size_t>(parts.parts), st.moving);
-    if (scan_ahead) world.contacts.scan_ahead_begin(world.collisions, world.grid, parts.row_begin);
-    // On a timed step: the job's wall time, split as part 0 spent it.
-    using Clock = std::chrono::steady_clock;
-    const Clock::time_point start = timed ? Clock::now() : Clock::time_point{};
-    double commit_seconds = 0.0, scan_seconds = 0.0;
     world.pool().parallel_for(parts.parts, [&](int b, int e) {
       for (int k = b; k < e; ++k) {
-        const Clock::time_point t0 = timed && k == 0 ? Clock::now() : Clock::time_point{};
         const int first = parts.row_begin[k], last = parts.row_begin[k + 1];
         st.commit_rows(first, last);
         if (limits) {
           const int i = first_runaway_row(world, *limits, first, last);
           if (i < last) part_runaway[k] = i;
         }
-        const Clock::time_point t1 = timed && k == 0 ? Clock::now() : Clock::time_point{};
-        if (scan_ahead) world.contacts.scan_ahead_part(st, world.collisions, k);
-        if (timed && k == 0) {
-          commit_seconds = std::chrono::duration<double>(t1 - t0).count();
-          scan_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
-        }
       }
     }, 1);
-    if (timed && commit_seconds + scan_seconds > 0.0) {
-      const double wall = std::chrono::duration<double>(Clock::now() - start).count();
-      const double share = scan_seconds / (commit_seconds + scan_seconds);
-      world.profile.add(Phase::BroadPhase, kProfileWeight * wall * share);
-      world.profile.add(Phase::Integrate, kProfileWeight * wall * (1.0 - share));
-    }
     runaway = *std::min_element(part_runaway.begin(), part_runaway.end());
   } else {
     run_phases_one_by_one(world, timed);
@@ -221,8 +185,7 @@ void paper_step(World& world, bool scan_ahead) {
 }
 
 void run(World& world, std::int64_t count) {
-  Stepper stepper(world);
-  for (std::int64_t s = 0; s < count; ++s) stepper.step();
+  for (std::int64_t s = 0; s < count; ++s) step(world);
 }
 
 }  // namespace sixmat

@@ -36,33 +36,9 @@ void step(World& world);
 
 /// The paper's step: v' = ((d v + B) + C) + R, p' = p + t v', m' = M(p, m); every
 /// kStretchCheckEvery steps, the runaway-stretch check of the new positions.
-/// scan_ahead: the commit job also makes the next step's pass over the
-/// positions for the broad phase (ContactCandidates::scan_ahead_begin), for
-/// a caller that guarantees the state is not changed before that step
-/// (Stepper).
-void paper_step(World& world, bool scan_ahead = false);
+void paper_step(World& world);
 
-/// Steps a world that only its steps change: between two steps the caller
-/// may read the state (outputs, checkpoints, summaries) but not write it.
-/// That lets each paper step begin the next one's broad phase in its last
-/// job, while the new positions are in cache, saving a pass over the moving
-/// rows and a hand-over between threads per step. The results are the same
-/// bits as step()'s. What the next step would have used is dropped when the
-/// Stepper goes.
-class Stepper {
- public:
-  explicit Stepper(World& world) : world_(world) {}
-  ~Stepper() { world_.contacts.drop_scan_ahead(); }
-  Stepper(const Stepper&) = delete;
-  Stepper& operator=(const Stepper&) = delete;
-  /// As step(world).
-  void step();
-
- private:
-  World& world_;
-};
-
-/// `count` steps (through a Stepper).
+/// `count` steps.
 void run(World& world, std::int64_t count);
 
 }  // namespace sixmat

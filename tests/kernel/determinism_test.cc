@@ -49,14 +49,13 @@ std::uint64_t state_hash(const World& world) {
 
 // The hash after kSteps steps on `threads` threads; the pool must really have
 // split work between them (else the comparison would prove nothing): at least
-// the fused phases and the commit (with the next step's pass over the
-// positions) every step, and the rebuilds of some.
+// the pass over the positions, the fused phases and the commit every step.
 std::uint64_t hash_after_steps(int threads) {
   auto world = many_chains_world(threads);
   EXPECT_EQ(world->pool().size(), threads);
   run(*world, kSteps);
   if (threads > 1) {
-    EXPECT_GT(world->pool().dispatches(), 2 * kSteps) << threads << " threads";
+    EXPECT_GT(world->pool().dispatches(), 3 * kSteps) << threads << " threads";
   }
   // Rows were rebuilt (in parallel chunks) and edited across entities.
   EXPECT_GT(world->contacts.moving_rebuilds(), 20 * world->moving());
@@ -79,30 +78,6 @@ TEST(Determinism, StateHashIndependentOfThreadsAndRuns) {
   switched->set_threads(3);
   run(*switched, kSteps - kSteps / 2 - kSteps / 4);
   EXPECT_EQ(state_hash(*switched), one) << "threads switched mid-run";
-}
-
-// run() steps through a Stepper, whose commit makes the next step's pass
-// over the positions; step() makes it at the start of each step. Both give
-// the same bits, also when the state is written between two runs (a Stepper
-// that ends drops its pass): here one chain is thrown 1.5 along x, into its
-// neighbour, so that rows must be rebuilt at once.
-TEST(Determinism, SteppersAndSingleStepsGiveTheSameBits) {
-  for (const int threads : {1, 2}) {
-    auto run_world = many_chains_world(threads), step_world = many_chains_world(threads);
-    auto throw_chain = [](World& w) {
-      const Block b = w.layout.entities[3].block;
-      w.state.p.middleCols(b.first, b.count).row(0).array() += 1.5;
-    };
-    run(*run_world, kSteps / 2);
-    throw_chain(*run_world);
-    run(*run_world, kSteps / 2);
-    for (int s = 0; s < kSteps / 2; ++s) step(*step_world);
-    throw_chain(*step_world);
-    for (int s = 0; s < kSteps / 2; ++s) step(*step_world);
-    EXPECT_EQ(state_hash(*run_world), state_hash(*step_world)) << threads << " threads";
-    EXPECT_EQ(run_world->contacts.moving_rebuilds(), step_world->contacts.moving_rebuilds());
-    EXPECT_EQ(run_world->contacts.terrain_rebuilds(), step_world->contacts.terrain_rebuilds());
-  }
 }
 
 // Static particles keep their positions bit for bit (and zero v, m) over
