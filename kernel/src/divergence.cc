@@ -42,9 +42,9 @@ const std::vector<double>* runaway_limits(World& world) {
   return &s.stretch_limit_sq;
 }
 
-int first_runaway_row(const World& world, const std::vector<double>& limit_sq, int begin, int end) {
+int first_runaway_row(const World& world, const Eigen::Matrix3Xd& p, const std::vector<double>& limit_sq,
+                      int begin, int end) {
   const BondRows& bonds = world.bonds;
-  const Eigen::Matrix3Xd& p = world.state.p;
   for (int i = begin; i < end; ++i) {
     for (std::uint32_t k = bonds.row_pairs[i]; k < bonds.row_pairs[i + 1]; ++k) {
       const int j = static_cast<int>(bonds.pair_j[k]);
@@ -94,7 +94,7 @@ void check_runaway_stretch(World& world) {
     for (int k = b; k < e; ++k) {
       const int first = static_cast<int>(static_cast<long long>(n) * k / parts);
       const int last = static_cast<int>(static_cast<long long>(n) * (k + 1) / parts);
-      const int i = first_runaway_row(world, *limits, first, last);
+      const int i = first_runaway_row(world, world.state.p, *limits, first, last);
       lowest[k] = i < last ? i : n;
     }
   }, 1);

@@ -35,12 +35,14 @@ void check_runaway_stretch(World& world);
 
 /// The pieces of that check, for a step that runs it inside its own job:
 /// the runaway length^2 of each bond pair (cached), or null when the check
-/// is off; the lowest row in [begin, end) with a runaway bond, or end (a
-/// row's bonds stay within its entity: rows cut at entity boundaries are
-/// checked apart); and the error for row i, reported as found after the
-/// step that made it.
+/// is off; the lowest row in [begin, end) with a runaway bond in positions
+/// `p` (state.p, or p_next before the commit), or end (a row's bonds stay
+/// within its entity: rows cut at entity boundaries are checked apart); and
+/// the error for row i in state.p, reported as found after the step that
+/// made it.
 const std::vector<double>* runaway_limits(World& world);
-int first_runaway_row(const World& world, const std::vector<double>& limit_sq, int begin, int end);
+int first_runaway_row(const World& world, const Eigen::Matrix3Xd& p, const std::vector<double>& limit_sq,
+                      int begin, int end);
 [[noreturn]] void fail_runaway(World& world, int i);
 
 /// max over the bond pairs of | |p_j - p_i| - rest length | in the current positions.

@@ -95,7 +95,8 @@ void cut_pieces(const BlockLayout& layout, const RowParts& parts, std::vector<Pi
 
 }  // namespace
 
-void run_fused_phases(World& world, const RowParts& parts, bool timed, double weight) {
+int run_fused_phases(World& world, const RowParts& parts, bool timed, double weight,
+                     const std::vector<double>* runaway_limits) {
   State& st = world.state;
   const int entities = static_cast<int>(world.layout.entities.size());
   EntityFaults react(entities), remember(entities);
@@ -103,6 +104,7 @@ void run_fused_phases(World& world, const RowParts& parts, bool timed, double we
   std::vector<int> first_piece;
   cut_pieces(world.layout, parts, pieces, first_piece);
   std::vector<std::uint8_t> finite(pieces.size(), 1);  // a word per piece: no sharing
+  std::vector<int> runaway(pieces.size(), st.moving);
   std::array<double, kStages> first_part{};
   std::vector<double> piece_seconds(timed ? pieces.size() : 0, 0.0);
   const Clock::time_point start = timed ? Clock::now() : Clock::time_point{};
@@ -122,6 +124,10 @@ void run_fused_phases(World& world, const RowParts& parts, bool timed, double we
     compute_contact_forces(world.contacts, st, r0, r1, st.contact);
     laps.lap(first_part[kContacts]);
     finite[k] = integrate_rows(st, world.settings.time_step, r0, r1);
+    if (runaway_limits) {
+      const int i = first_runaway_row(world, st.p_next, *runaway_limits, r0, r1);
+      if (i < r1) runaway[k] = i;
+    }
     laps.lap(first_part[kIntegrate]);
     if (timed) piece_seconds[k] = std::chrono::duration<double>(Clock::now() - piece_start).count();
   });
@@ -148,6 +154,7 @@ void run_fused_phases(World& world, const RowParts& parts, bool timed, double we
     }
   }
   remember.raise(world, "Remember", "memory (from the plugin's Remember)");
+  return *std::min_element(runaway.begin(), runaway.end());
 }
 
 }  // namespace sixmat

@@ -21,7 +21,10 @@ bool integrate_rows(State& state, double t, int begin, int end);
 /// timed step the phases' times, measured in the first piece and scaled to
 /// the job's wall time, go to the profile. Throws SimulationError as the
 /// phases run one by one would: React's faults first, then a non-finite
-/// result, then Remember's.
-void run_fused_phases(World& world, const RowParts& parts, bool timed, double weight);
+/// result, then Remember's. With runaway_limits (divergence.h), each piece
+/// also checks its rows of p_next for a runaway bond; returns the lowest row
+/// with one (state.moving: none), for the caller to raise after the commit.
+int run_fused_phases(World& world, const RowParts& parts, bool timed, double weight,
+                     const std::vector<double>* runaway_limits = nullptr);
 
 }  // namespace sixmat

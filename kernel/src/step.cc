@@ -143,6 +143,25 @@ void run_phases_one_by_one(World& world, bool timed) {
   }
 }
 
+// The commit of the aligned path: chunks of kCommitChunk rows, each homed on
+// the part holding its rows and handed out as ThreadPool's items. (By whole
+// parts, cut to balance the other phases rather than rows, one core waited
+// for the other a tenth of the commit in crowd_1000.)
+constexpr int kCommitChunk = 2048;
+void commit_in_chunks(World& world, const RowParts& parts) {
+  State& st = world.state;
+  std::vector<int> chunk_row, home(static_cast<std::size_t>(parts.parts) + 1, 0);
+  for (int k = 0; k < parts.parts; ++k) {
+    home[k] = static_cast<int>(chunk_row.size());
+    for (int r = parts.row_begin[k]; r < parts.row_begin[k + 1]; r += kCommitChunk) chunk_row.push_back(r);
+  }
+  home[parts.parts] = static_cast<int>(chunk_row.size());
+  chunk_row.push_back(st.moving);
+  world.pool().parallel_items(home, [&](int c) {
+    st.commit_rows(chunk_row[c], std::min(chunk_row[c + 1], chunk_row[c] + kCommitChunk));
+  });
+}
+
 }  // namespace
 
 void paper_step(World& world) {
@@ -153,23 +172,12 @@ void paper_step(World& world) {
   int runaway = st.moving;  // lowest row with a runaway bond (aligned path)
   if (parts.aligned) {
     // Candidates first (C needs them), then every other phase in one job per
-    // part, then the commit, with the runaway check of the part's rows on
-    // the same core (its bonds stay within the part).
+    // part (with the runaway check of the new positions), then the commit.
     update_candidates(world);
-    run_fused_phases(world, parts, timed, kProfileWeight);
     const std::vector<double>* limits = check_stretch ? runaway_limits(world) : nullptr;
-    std::vector<int> part_runaway(static_cast<std::size_t>(parts.parts), st.moving);
-    world.pool().parallel_for(parts.parts, [&](int b, int e) {
-      for (int k = b; k < e; ++k) {
-        const int first = parts.row_begin[k], last = parts.row_begin[k + 1];
-        st.commit_rows(first, last);
-        if (limits) {
-          const int i = first_runaway_row(world, *limits, first, last);
-          if (i < last) part_runaway[k] = i;
-        }
-      }
-    }, 1);
-    runaway = *std::min_element(part_runaway.begin(), part_runaway.end());
+    runaway = run_fused_phases(world, parts, timed, kProfileWeight, limits);
+    PhaseTimer t(world.profile, Phase::Integrate, timed, kProfileWeight);
+    commit_in_chunks(world, parts);
   } else {
     run_phases_one_by_one(world, timed);
     world.pool().parallel_for(st.moving, [&](int b, int e) { st.commit_rows(b, e); }, 4096);
