@@ -104,7 +104,7 @@ int run_fused_phases(World& world, const RowParts& parts, bool timed, double wei
   std::vector<int> first_piece;
   cut_pieces(world.layout, parts, pieces, first_piece);
   std::vector<std::uint8_t> finite(pieces.size(), 1);  // a word per piece: no sharing
-  std::vector<int> runaway(pieces.size(), st.moving);
+  std::vector<int> runaway(runaway_limits ? pieces.size() : 0, st.moving);  // lowest row per piece
   std::array<double, kStages> first_part{};
   std::vector<double> piece_seconds(timed ? pieces.size() : 0, 0.0);
   const Clock::time_point start = timed ? Clock::now() : Clock::time_point{};
@@ -154,7 +154,7 @@ int run_fused_phases(World& world, const RowParts& parts, bool timed, double wei
     }
   }
   remember.raise(world, "Remember", "memory (from the plugin's Remember)");
-  return *std::min_element(runaway.begin(), runaway.end());
+  return runaway.empty() ? st.moving : *std::min_element(runaway.begin(), runaway.end());
 }
 
 }  // namespace sixmat

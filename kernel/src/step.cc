@@ -150,6 +150,10 @@ void run_phases_one_by_one(World& world, bool timed) {
 constexpr int kCommitChunk = 2048;
 void commit_in_chunks(World& world, const RowParts& parts) {
   State& st = world.state;
+  if (world.pool().size() == 1) {
+    st.commit_rows(0, st.moving);
+    return;
+  }
   std::vector<int> chunk_row, home(static_cast<std::size_t>(parts.parts) + 1, 0);
   for (int k = 0; k < parts.parts; ++k) {
     home[k] = static_cast<int>(chunk_row.size());
