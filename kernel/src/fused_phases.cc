@@ -78,7 +78,9 @@ void cut_pieces(const BlockLayout& layout, const RowParts& parts, std::vector<Pi
   for (int k = 0; k < parts.parts; ++k) {
     first[k] = static_cast<int>(pieces.size());
     const int e_end = parts.entity_begin[k + 1], rows = parts.row_begin[k + 1] - parts.row_begin[k];
-    const int count = std::clamp(rows / kRowsPerPiece, kMinPieces, kMaxPieces);
+    // One thread keeps kMinPieces: the pieces only balance threads, and 64
+    // pieces of crowd_1000 ran 1 - 3% slower on one thread than 4.
+    const int count = parts.parts == 1 ? kMinPieces : std::clamp(rows / kRowsPerPiece, kMinPieces, kMaxPieces);
     int e = parts.entity_begin[k];
     for (int q = 0; q < count && e < e_end; ++q) {
       // Entities until the piece's share of rows is reached (the last takes the rest).
