@@ -4,6 +4,8 @@
 #include <cmath>
 #include <iterator>
 
+#include "row_parts.h"
+
 namespace sixmat {
 
 namespace {
@@ -111,23 +113,14 @@ void ContactCandidates::chunk_homes(const std::vector<std::uint32_t>& rows, std:
 // joined in block order.
 void ContactCandidates::scan_rows(const State& state, const CollisionRules& rules, bool terrain,
                                   bool moving, ThreadPool& pool, const std::vector<int>& part_rows) {
-  const int n = state.moving;
   const double* p = state.p.data();
   const double terrain_limit2 = (0.9 * skin_) * (0.9 * skin_);
   const double moving_limit = kMovingFraction * skin_;
   const double moving_limit2 = moving_limit * moving_limit;
   const BlockLayout& layout = rules.layout();
   // Blocks of kScanBlock rows within each part (a part's blocks are its home's).
-  const int parts = static_cast<int>(part_rows.size()) - 1;
-  block_row_.clear();
-  block_home_.assign(static_cast<std::size_t>(parts) + 1, 0);
-  for (int k = 0; k < parts; ++k) {
-    block_home_[k] = static_cast<int>(block_row_.size());
-    for (int r = part_rows[k]; r < part_rows[k + 1]; r += kScanBlock) block_row_.push_back(r);
-  }
-  const int blocks = static_cast<int>(block_row_.size());
-  block_home_[parts] = blocks;
-  block_row_.push_back(n);
+  cut_into_blocks(part_rows, kScanBlock, block_row_, block_home_);
+  const int blocks = static_cast<int>(block_row_.size()) - 1;
   if (static_cast<int>(scans_.size()) < blocks) scans_.resize(blocks);
   const bool first = first_;
   const int* owner = layout.owner.data();

@@ -73,4 +73,17 @@ void RowParts::rebalance(const BlockLayout& layout, const std::vector<double>& s
   cut(layout);
 }
 
+void cut_into_blocks(const std::vector<int>& part_rows, int size, std::vector<int>& start,
+                     std::vector<int>& home) {
+  const int parts = static_cast<int>(part_rows.size()) - 1;
+  start.clear();
+  home.assign(static_cast<std::size_t>(parts) + 1, 0);
+  for (int k = 0; k < parts; ++k) {
+    home[k] = static_cast<int>(start.size());
+    for (int r = part_rows[k]; r < part_rows[k + 1]; r += size) start.push_back(r);
+  }
+  home[parts] = static_cast<int>(start.size());
+  start.push_back(part_rows[parts]);
+}
+
 }  // namespace sixmat

@@ -48,4 +48,11 @@ struct RowParts {
   std::vector<double> work_;  // (entities) estimated work of each entity
 };
 
+/// Each part of `part_rows` (parts + 1 row starts, from 0 to the row count)
+/// cut into blocks of at most `size` rows: block b is rows [start[b],
+/// start[b + 1]) (start holds blocks + 1 entries), and part k's blocks are
+/// [home[k], home[k + 1]), the homes for ThreadPool::parallel_items.
+void cut_into_blocks(const std::vector<int>& part_rows, int size, std::vector<int>& start,
+                     std::vector<int>& home);
+
 }  // namespace sixmat

@@ -154,16 +154,9 @@ void commit_in_chunks(World& world, const RowParts& parts) {
     st.commit_rows(0, st.moving);
     return;
   }
-  std::vector<int> chunk_row, home(static_cast<std::size_t>(parts.parts) + 1, 0);
-  for (int k = 0; k < parts.parts; ++k) {
-    home[k] = static_cast<int>(chunk_row.size());
-    for (int r = parts.row_begin[k]; r < parts.row_begin[k + 1]; r += kCommitChunk) chunk_row.push_back(r);
-  }
-  home[parts.parts] = static_cast<int>(chunk_row.size());
-  chunk_row.push_back(st.moving);
-  world.pool().parallel_items(home, [&](int c) {
-    st.commit_rows(chunk_row[c], std::min(chunk_row[c + 1], chunk_row[c] + kCommitChunk));
-  });
+  std::vector<int> chunk_row, home;
+  cut_into_blocks(parts.row_begin, kCommitChunk, chunk_row, home);
+  world.pool().parallel_items(home, [&](int c) { st.commit_rows(chunk_row[c], chunk_row[c + 1]); });
 }
 
 }  // namespace
