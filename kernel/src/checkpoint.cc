@@ -38,7 +38,7 @@ void put_section(ByteWriter& out, std::uint32_t tag, const std::string& body) {
   out.put_string(body);
 }
 
-std::uint64_t hash_matrix(const Eigen::Matrix3Xd& a, Eigen::Index first, Eigen::Index count,
+std::uint64_t hash_matrix(const Eigen::Ref<const Eigen::Matrix3Xd>& a, Eigen::Index first, Eigen::Index count,
                           std::uint64_t h) {
   if (count <= 0) return h;
   return fnv1a(a.data() + 3 * first, static_cast<std::size_t>(3 * count) * sizeof(double), h);

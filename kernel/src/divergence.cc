@@ -42,7 +42,7 @@ const std::vector<double>* runaway_limits(World& world) {
   return &s.stretch_limit_sq;
 }
 
-int first_runaway_row(const World& world, const Eigen::Matrix3Xd& p, const std::vector<double>& limit_sq,
+int first_runaway_row(const World& world, const Eigen::Ref<const Eigen::Matrix3Xd>& p, const std::vector<double>& limit_sq,
                       int begin, int end) {
   const BondRows& bonds = world.bonds;
   for (int i = begin; i < end; ++i) {

@@ -41,7 +41,7 @@ void check_runaway_stretch(World& world);
 /// the error for row i in state.p, reported as found after the step that
 /// made it.
 const std::vector<double>* runaway_limits(World& world);
-int first_runaway_row(const World& world, const Eigen::Matrix3Xd& p, const std::vector<double>& limit_sq,
+int first_runaway_row(const World& world, const Eigen::Ref<const Eigen::Matrix3Xd>& p, const std::vector<double>& limit_sq,
                       int begin, int end);
 [[noreturn]] void fail_runaway(World& world, int i);
 

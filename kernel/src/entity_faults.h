@@ -22,7 +22,7 @@ class EntityFaults {
   /// Runs hook(e) for entities [begin, end), keeping what it throws, then
   /// checks the entity's columns of `out` (while they are in cache).
   template <class Hook>
-  void run(const BlockLayout& layout, int begin, int end, const Eigen::Matrix3Xd& out, Hook&& hook) {
+  void run(const BlockLayout& layout, int begin, int end, const Eigen::Ref<const Eigen::Matrix3Xd>& out, Hook&& hook) {
     for (int e = begin; e < end; ++e) {
       try {
         hook(e);

@@ -19,14 +19,15 @@ StepContext step_context(const World& world, int e) {
 
 namespace {
 
-MutableColumns own_columns(Eigen::Matrix3Xd& m, Block b) {
+template <class Columns>
+MutableColumns own_columns(Columns& m, Block b) {
   return MutableColumns(m.data() + 3 * static_cast<std::ptrdiff_t>(b.first), 3, b.count);
 }
 
 // Runs hook(e) for every entity on the pool (entity_faults.h), then raises
 // the lowest entity's fault.
 template <class Hook>
-void for_each_entity(World& world, const char* hook_name, const Eigen::Matrix3Xd& out,
+void for_each_entity(World& world, const char* hook_name, const Eigen::Ref<const Eigen::Matrix3Xd>& out,
                      const char* value, Hook&& hook) {
   const int entities = static_cast<int>(world.layout.entities.size());
   EntityFaults faults(entities);
@@ -143,22 +144,6 @@ void run_phases_one_by_one(World& world, bool timed) {
   }
 }
 
-// The commit of the aligned path: chunks of kCommitChunk rows, each homed on
-// the part holding its rows and handed out as ThreadPool's items. (By whole
-// parts, cut to balance the other phases rather than rows, one core waited
-// for the other a tenth of the commit in crowd_1000.)
-constexpr int kCommitChunk = 2048;
-void commit_in_chunks(World& world, const RowParts& parts) {
-  State& st = world.state;
-  if (world.pool().size() == 1) {
-    st.commit_rows(0, st.moving);
-    return;
-  }
-  std::vector<int> chunk_row, home;
-  cut_into_blocks(parts.row_begin, kCommitChunk, chunk_row, home);
-  world.pool().parallel_items(home, [&](int c) { st.commit_rows(chunk_row[c], chunk_row[c + 1]); });
-}
-
 }  // namespace
 
 void paper_step(World& world) {
@@ -169,16 +154,14 @@ void paper_step(World& world) {
   int runaway = st.moving;  // lowest row with a runaway bond (aligned path)
   if (parts.aligned) {
     // Candidates first (C needs them), then every other phase in one job per
-    // part (with the runaway check of the new positions), then the commit.
+    // part (with the runaway check of the new positions).
     update_candidates(world);
     const std::vector<double>* limits = check_stretch ? runaway_limits(world) : nullptr;
     runaway = run_fused_phases(world, parts, timed, kProfileWeight, limits);
-    PhaseTimer t(world.profile, Phase::Integrate, timed, kProfileWeight);
-    commit_in_chunks(world, parts);
   } else {
     run_phases_one_by_one(world, timed);
-    world.pool().parallel_for(st.moving, [&](int b, int e) { st.commit_rows(b, e); }, 4096);
   }
+  st.commit();
   ++world.step_count;
   ++world.profile.steps;
   ++world.profile.evaluations;

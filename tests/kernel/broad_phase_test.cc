@@ -82,7 +82,7 @@ TEST(BroadPhase, EntitiesMeetPartAndMeetAgainWithCompleteLists) {
   bool were_close = false, were_still_close = false;
   for (int s = 0; s < 600; ++s) {
     evaluate_forces(*world);
-    const Eigen::Matrix3Xd& p = world->state.p;
+    const auto& p = world->state.p;
     bool close = false, still_close = false;
     for (int i = 0; i < moving; ++i) {
       const auto& mr = world->contacts.moving_row(i);

@@ -37,7 +37,7 @@ std::unique_ptr<World> many_chains_world(int threads) {
 // FNV-1a (64 bit) over the bytes of p, v and m of every particle.
 std::uint64_t state_hash(const World& world) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const Eigen::Matrix3Xd* a : {&world.state.p, &world.state.v, &world.state.m}) {
+  for (const StateColumns* a : {&world.state.p, &world.state.v, &world.state.m}) {
     const auto* bytes = reinterpret_cast<const unsigned char*>(a->data());
     for (std::size_t k = 0; k < static_cast<std::size_t>(a->size()) * sizeof(double); ++k) {
       h ^= bytes[k];
@@ -49,13 +49,14 @@ std::uint64_t state_hash(const World& world) {
 
 // The hash after kSteps steps on `threads` threads; the pool must really have
 // split work between them (else the comparison would prove nothing): at least
-// the pass over the positions, the fused phases and the commit every step.
+// the pass over the positions and the fused phases every step, and the
+// rebuild of stale rows in most.
 std::uint64_t hash_after_steps(int threads) {
   auto world = many_chains_world(threads);
   EXPECT_EQ(world->pool().size(), threads);
   run(*world, kSteps);
   if (threads > 1) {
-    EXPECT_GT(world->pool().dispatches(), 3 * kSteps) << threads << " threads";
+    EXPECT_GT(world->pool().dispatches(), 2 * kSteps) << threads << " threads";
   }
   // Rows were rebuilt (in parallel chunks) and edited across entities.
   EXPECT_GT(world->contacts.moving_rebuilds(), 20 * world->moving());

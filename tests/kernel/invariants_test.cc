@@ -148,7 +148,7 @@ TEST(ContactCandidates, CompleteAndOnlyRulePairs) {
     int close_pairs = 0, bad = 0;
     for (int s = 0; s < 120; ++s) {
       evaluate_forces(*world);
-      const Eigen::Matrix3Xd& p = world->state.p;
+      const auto& p = world->state.p;
       for (int i = 0; i < moving; ++i) {
         const auto& mr = world->contacts.moving_row(i);
         const auto& tr = world->contacts.terrain_row(i);
