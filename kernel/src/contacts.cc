@@ -14,20 +14,13 @@ constexpr double kRange = 2.0;  // contact range: unit balls overlap below dista
 // Stale moving rows are rebuilt in chunks of this many, each with its own edit
 // list, so that the work split never depends on the thread count.
 constexpr std::size_t kChunk = 16;
-// Rows per block of the pass over the positions (each block lists its own
-// findings, joined in block order), and stale terrain rows rebuilt per chunk
-// (fixed, like kChunk).
-constexpr int kScanBlock = 512;
+// Stale terrain rows rebuilt per chunk (fixed, like kChunk).
 constexpr std::size_t kTerrainChunk = 32;
 
 double sq_dist(const double* a, const double* b) {
   const double dx = b[0] - a[0], dy = b[1] - a[1], dz = b[2] - a[2];
   return dx * dx + dy * dy + dz * dz;
 }
-
-// True when x has moved at least sqrt(limit2) from ref, or is not finite: the
-// comparison is written so that NaN counts as moved.
-bool moved(const double* x, const double* ref, double limit2) { return !(sq_dist(x, ref) <= limit2); }
 
 }  // namespace
 
@@ -39,6 +32,9 @@ void ContactCandidates::init(const State& state, double skin) {
   terrain_rows_.assign(state.moving, {});
   moving_rows_.assign(state.moving, {});
   scans_.clear();
+  prescans_.clear();
+  prescan_pieces_ = 0;
+  prescan_ready_ = false;
   terrain_stale_.clear();
   chunk_delta_.clear();
   moving_stale_.assign(state.moving, 0);
@@ -56,9 +52,16 @@ void ContactCandidates::init(const State& state, double skin) {
 
 void ContactCandidates::update(const State& state, const CollisionRules& rules,
                                const TerrainGrid& grid, ThreadPool& pool, const std::vector<int>& part_rows) {
-  const bool terrain = grid.count() > 0, moving = rules.any_may_hit_moving();
+  scan_terrain_ = grid.count() > 0;
+  scan_moving_ = rules.any_may_hit_moving();
+  const bool terrain = scan_terrain_, moving = scan_moving_;
   if (first_ && moving) nearness_.init(static_cast<int>(rules.layout().entities.size()));
-  scan_rows(state, rules, terrain, moving, pool, part_rows);
+  if (prescan_ready_) {
+    join_scans(prescans_, prescan_pieces_);  // the last step's pass over these positions
+  } else {
+    scan_rows(state, rules, pool, part_rows);
+  }
+  prescan_ready_ = false;
   // Both kinds of stale rows are rebuilt in one job (a hand-over less per
   // step): chunks of the lists, each homed on the part of its first row,
   // which balances the threads however the stale rows lie (fast entities
@@ -102,92 +105,6 @@ void ContactCandidates::chunk_homes(const std::vector<std::uint32_t>& rows, std:
   for (std::size_t k = 1; k < parts; ++k) {
     while (c < chunks && static_cast<int>(rows[c * chunk]) < part_rows[k]) ++c;
     home[k] = c;
-  }
-}
-
-// One pass over the positions finds, per block of rows, what the rebuilds
-// need: the stale terrain rows, the rows that moved far enough for their
-// moving row, and the block's piece of each entity's box. (Three passes, one
-// per question, cost a quarter of crowd_100's step.) Blocks lie within the
-// step's parts and are run first by their part's thread; their findings are
-// joined in block order.
-void ContactCandidates::scan_rows(const State& state, const CollisionRules& rules, bool terrain,
-                                  bool moving, ThreadPool& pool, const std::vector<int>& part_rows) {
-  const double* p = state.p.data();
-  const double terrain_limit2 = (0.9 * skin_) * (0.9 * skin_);
-  const double moving_limit = kMovingFraction * skin_;
-  const double moving_limit2 = moving_limit * moving_limit;
-  const BlockLayout& layout = rules.layout();
-  // Blocks of kScanBlock rows within each part (a part's blocks are its home's).
-  cut_into_blocks(part_rows, kScanBlock, block_row_, block_home_);
-  const int blocks = static_cast<int>(block_row_.size()) - 1;
-  if (static_cast<int>(scans_.size()) < blocks) scans_.resize(blocks);
-  const bool first = first_;
-  const int* owner = layout.owner.data();
-  const std::uint8_t* with_terrain = rules.with_terrain_rows();
-  const std::uint8_t* meets_moving = rules.meets_moving_rows();
-  const double* terrain_ref = terrain_ref_.data();
-  const double* moving_ref = moving_ref_.data();
-  pool.parallel_items(block_home_, [&](int blk) {
-    RowScan& scan = scans_[blk];
-    const int begin = block_row_[blk], end = std::min(block_row_[blk + 1], begin + kScanBlock);
-    // Lists written by index, a row kept by adding its test (no branch on
-    // the test: which rows moved is not predictable).
-    scan.terrain.resize(static_cast<std::size_t>(end - begin));
-    scan.moved.resize(static_cast<std::size_t>(end - begin));
-    scan.boxes.clear();
-    std::uint32_t* terrain_list = scan.terrain.data();
-    std::uint32_t* moved_list = scan.moved.data();
-    std::size_t terrain_count = 0, moved_count = 0;
-    // Entity by entity (what depends on the entity is looked up once).
-    for (int i0 = begin; i0 < end;) {
-      const int e = owner[i0];
-      int i1 = i0 + 1;
-      while (i1 < end && owner[i1] == e) ++i1;
-      if (moving && rules.meets_others(e)) {  // boxes only for entities in the sweep
-        BoxPiece piece{e, {p[3 * i0], p[3 * i0 + 1], p[3 * i0 + 2]}, {p[3 * i0], p[3 * i0 + 1], p[3 * i0 + 2]}, true};
-        bool finite = true;
-        for (int i = i0; i < i1; ++i) {
-          for (int a = 0; a < 3; ++a) {
-            const double x = p[3 * static_cast<std::size_t>(i) + a];
-            finite = finite && std::isfinite(x);
-            piece.lo[a] = std::min(piece.lo[a], x);
-            piece.hi[a] = std::max(piece.hi[a], x);
-          }
-        }
-        piece.finite = finite;
-        scan.boxes.push_back(piece);
-      }
-      if (terrain) {
-        for (int i = i0; i < i1; ++i) {
-          const std::size_t c = 3 * static_cast<std::size_t>(i);
-          terrain_list[terrain_count] = static_cast<std::uint32_t>(i);
-          terrain_count += (with_terrain[i] != 0) & (first | moved(p + c, terrain_ref + c, terrain_limit2));
-        }
-      }
-      // Rows only of entities in the moving broad phase last step (own pairs,
-      // or in the grid; near() is still last step's): one that joins it now
-      // rebuilds all its rows.
-      if (moving && (first || rules.has_own(e) || gridded(rules, e))) {
-        for (int i = i0; i < i1; ++i) {
-          const std::size_t c = 3 * static_cast<std::size_t>(i);
-          moved_list[moved_count] = static_cast<std::uint32_t>(i);
-          moved_count += (meets_moving[i] != 0) & (first | moved(p + c, moving_ref + c, moving_limit2));
-        }
-      }
-      i0 = i1;
-    }
-    scan.terrain.resize(terrain_count);
-    scan.moved.resize(moved_count);
-  });
-  terrain_stale_.clear();
-  moved_.clear();
-  if (moving) nearness_.clear_boxes();
-  for (int blk = 0; blk < blocks; ++blk) {
-    const RowScan& scan = scans_[blk];
-    terrain_stale_.insert(terrain_stale_.end(), scan.terrain.begin(), scan.terrain.end());
-    moved_.insert(moved_.end(), scan.moved.begin(), scan.moved.end());
-    for (const BoxPiece& b : scan.boxes) nearness_.widen(b.entity, b.lo, b.hi, b.finite);
   }
 }
 
@@ -347,9 +264,11 @@ std::size_t ContactCandidates::bytes() const {
   b += (terrain_stale_.capacity() + stale_list_.capacity() + moved_.capacity() + entered_rows_.capacity()) *
            sizeof(std::uint32_t) +
        moving_stale_.capacity();
-  for (const RowScan& s : scans_) {
-    b += sizeof(s) + (s.terrain.capacity() + s.moved.capacity()) * sizeof(std::uint32_t) +
-         s.boxes.capacity() * sizeof(BoxPiece);
+  for (const std::vector<RowScan>* scans : {&scans_, &prescans_}) {
+    for (const RowScan& s : *scans) {
+      b += sizeof(s) + (s.terrain.capacity() + s.moved.capacity()) * sizeof(std::uint32_t) +
+           s.boxes.capacity() * sizeof(BoxPiece);
+    }
   }
   b += chunk_delta_.capacity() * sizeof(std::int64_t);
   for (const auto& e : edits_) b += sizeof(e) + e.edits.capacity() * sizeof(RowEdit);

@@ -45,6 +45,21 @@ class ContactCandidates {
   void update(const State& state, const CollisionRules& rules, const TerrainGrid& grid,
               ThreadPool& pool, const std::vector<int>& part_rows);
 
+  /// The pass over the positions that the next update() begins with, made
+  /// ahead by the step that computes them, piece by piece while they are in
+  /// cache: begin_prescan before the pieces run, prescan(p_next, ...) for
+  /// each piece (rows [begin, end), pieces in row order, from any thread),
+  /// accept_prescan once the step has committed those positions. update()
+  /// then skips its own pass; it makes it whenever no prescan was accepted
+  /// since the last update (another method's step, an exception, a first
+  /// step). The findings are the same either way, so results never depend on
+  /// it. Code that edits positions between steps calls discard_prescan().
+  bool wants_prescan() const { return !first_; }
+  void begin_prescan(int pieces);
+  void prescan(const double* p_next, const CollisionRules& rules, int piece, int begin, int end);
+  void accept_prescan() { prescan_ready_ = true; }
+  void discard_prescan() { prescan_ready_ = false; }
+
   const std::vector<std::uint32_t>& moving_row(int i) const { return moving_rows_[i]; }
   const std::vector<std::uint32_t>& terrain_row(int i) const { return terrain_rows_[i]; }
   double skin() const { return skin_; }
@@ -76,8 +91,10 @@ class ContactCandidates {
     std::vector<std::uint32_t> moved;    // rows of the moving broad phase that moved far enough
     std::vector<BoxPiece> boxes;         // the block's piece of each entity's box
   };
-  void scan_rows(const State& state, const CollisionRules& rules, bool terrain, bool moving,
-                 ThreadPool& pool, const std::vector<int>& part_rows);
+  void scan_block(const double* p, const CollisionRules& rules, int begin, int end, RowScan& scan) const;
+  void scan_rows(const State& state, const CollisionRules& rules, ThreadPool& pool,
+                 const std::vector<int>& part_rows);
+  void join_scans(const std::vector<RowScan>& scans, int blocks);
   void rebuild_terrain_chunk(const State& state, const TerrainGrid& grid, int chunk);
   void finish_terrain();
   // The moving broad phase's stale rows (the sweep over entities, the grid
@@ -98,7 +115,11 @@ class ContactCandidates {
   Eigen::Matrix3Xd moving_ref_;   // (3 x moving) position when each moving row was rebuilt
   std::vector<std::vector<std::uint32_t>> terrain_rows_;  // (moving) ascending global j
   std::vector<std::vector<std::uint32_t>> moving_rows_;   // (moving) ascending global j
+  bool scan_terrain_ = false, scan_moving_ = false;  // which lists the pass makes (set by update)
   std::vector<RowScan> scans_;                // scratch: per block of rows
+  std::vector<RowScan> prescans_;             // per piece of the prescan
+  int prescan_pieces_ = 0;
+  bool prescan_ready_ = false;                // prescans_ hold the current positions' pass
   std::vector<int> block_row_;                // scratch: first row of each block (and the end)
   std::vector<int> block_home_;               // scratch: first block of each part (and the count)
   std::vector<int> terrain_home_, moving_home_;  // scratch: first chunk of each part (chunk_homes)

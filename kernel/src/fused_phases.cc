@@ -32,9 +32,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // The phases of a part, in the order they run, and the profile's name for each.
-enum Stage { kReact, kRemember, kBonds, kContacts, kIntegrate, kStages };
-constexpr std::array<Phase, kStages> kStagePhase = {Phase::React, Phase::Remember, Phase::Bonds,
-                                                     Phase::Contacts, Phase::Integrate};
+// kPrescan is the next step's pass over the new positions (contacts.h).
+enum Stage { kReact, kRemember, kBonds, kContacts, kIntegrate, kPrescan, kStages };
+constexpr std::array<Phase, kStages> kStagePhase = {Phase::React,     Phase::Remember,  Phase::Bonds,
+                                                     Phase::Contacts,  Phase::Integrate, Phase::BroadPhase};
 
 // Adds the time since the last lap to a stage (only when active).
 class Laps {
@@ -109,6 +110,9 @@ int run_fused_phases(World& world, const RowParts& parts, bool timed, double wei
   std::vector<int> runaway(runaway_limits ? pieces.size() : 0, st.moving);  // lowest row per piece
   std::array<double, kStages> first_part{};
   std::vector<double> piece_seconds(timed ? pieces.size() : 0, 0.0);
+  ContactCandidates& contacts = world.contacts;
+  const bool prescan = contacts.wants_prescan();
+  if (prescan) contacts.begin_prescan(static_cast<int>(pieces.size()));
   const Clock::time_point start = timed ? Clock::now() : Clock::time_point{};
   world.pool().parallel_items(first_piece, [&](int k) {
     const Clock::time_point piece_start = timed ? Clock::now() : Clock::time_point{};
@@ -131,6 +135,8 @@ int run_fused_phases(World& world, const RowParts& parts, bool timed, double wei
       if (i < r1) runaway[k] = i;
     }
     laps.lap(first_part[kIntegrate]);
+    if (prescan) contacts.prescan(st.p_next.data(), world.collisions, k, r0, r1);
+    laps.lap(first_part[kPrescan]);
     if (timed) piece_seconds[k] = std::chrono::duration<double>(Clock::now() - piece_start).count();
   });
   if (timed) {

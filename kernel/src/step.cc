@@ -158,10 +158,12 @@ void paper_step(World& world) {
     update_candidates(world);
     const std::vector<double>* limits = check_stretch ? runaway_limits(world) : nullptr;
     runaway = run_fused_phases(world, parts, timed, kProfileWeight, limits);
+    st.commit();
+    if (world.contacts.wants_prescan()) world.contacts.accept_prescan();
   } else {
     run_phases_one_by_one(world, timed);
+    st.commit();
   }
-  st.commit();
   ++world.step_count;
   ++world.profile.steps;
   ++world.profile.evaluations;

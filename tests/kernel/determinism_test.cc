@@ -49,14 +49,14 @@ std::uint64_t state_hash(const World& world) {
 
 // The hash after kSteps steps on `threads` threads; the pool must really have
 // split work between them (else the comparison would prove nothing): at least
-// the pass over the positions and the fused phases every step, and the
-// rebuild of stale rows in most.
+// the fused phases every step (the pass over the positions is made in them,
+// ahead), and the rebuild of stale rows in most.
 std::uint64_t hash_after_steps(int threads) {
   auto world = many_chains_world(threads);
   EXPECT_EQ(world->pool().size(), threads);
   run(*world, kSteps);
   if (threads > 1) {
-    EXPECT_GT(world->pool().dispatches(), 2 * kSteps) << threads << " threads";
+    EXPECT_GT(world->pool().dispatches(), 3 * kSteps / 2) << threads << " threads";
   }
   // Rows were rebuilt (in parallel chunks) and edited across entities.
   EXPECT_GT(world->contacts.moving_rebuilds(), 20 * world->moving());
@@ -79,6 +79,34 @@ TEST(Determinism, StateHashIndependentOfThreadsAndRuns) {
   switched->set_threads(3);
   run(*switched, kSteps - kSteps / 2 - kSteps / 4);
   EXPECT_EQ(state_hash(*switched), one) << "threads switched mid-run";
+}
+
+// The pass over the positions made ahead in the fused phases (the prescan,
+// contacts.h) finds what update()'s own pass finds: with the prescan
+// discarded before every step, the candidate lists are the same entry for
+// entry at every step, and so are the bits of the state.
+TEST(Prescan, FindsWhatTheUpdatesOwnPassFinds) {
+  for (const int threads : {1, 2}) {
+    auto ahead = many_chains_world(threads), own = many_chains_world(threads);
+    const int moving = ahead->moving();
+    int differing_rows = 0;
+    for (int s = 0; s < 300; ++s) {
+      own->contacts.discard_prescan();
+      step(*ahead);
+      step(*own);
+      for (int i = 0; i < moving; ++i) {
+        differing_rows += ahead->contacts.moving_row(i) != own->contacts.moving_row(i) ||
+                          ahead->contacts.terrain_row(i) != own->contacts.terrain_row(i);
+      }
+    }
+    EXPECT_EQ(differing_rows, 0) << threads << " threads";
+    EXPECT_EQ(state_hash(*ahead), state_hash(*own)) << threads << " threads";
+    EXPECT_EQ(ahead->contacts.entries(), own->contacts.entries());
+    // Both made rebuilds (else the lists were never put to the test).
+    EXPECT_GT(own->contacts.moving_rebuilds(), 5 * moving);
+    EXPECT_EQ(ahead->contacts.moving_rebuilds(), own->contacts.moving_rebuilds());
+    EXPECT_EQ(ahead->contacts.terrain_rebuilds(), own->contacts.terrain_rebuilds());
+  }
 }
 
 // Static particles keep their positions bit for bit (and zero v, m) over
