@@ -32,7 +32,7 @@ void ContactCandidates::init(const State& state, double skin) {
   terrain_rows_.assign(state.moving, {});
   moving_rows_.assign(state.moving, {});
   scans_.clear();
-  prescans_.clear();
+  ahead_.clear();
   prescan_pieces_ = 0;
   prescan_ready_ = false;
   terrain_stale_.clear();
@@ -57,7 +57,7 @@ void ContactCandidates::update(const State& state, const CollisionRules& rules,
   const bool terrain = scan_terrain_, moving = scan_moving_;
   if (first_ && moving) nearness_.init(static_cast<int>(rules.layout().entities.size()));
   if (prescan_ready_) {
-    join_scans(prescans_, prescan_pieces_);  // the last step's pass over these positions
+    join_scans(scans_, prescan_pieces_);  // the last step's pass over these positions
   } else {
     scan_rows(state, rules, pool, part_rows);
   }
@@ -109,19 +109,25 @@ void ContactCandidates::chunk_homes(const std::vector<std::uint32_t>& rows, std:
 }
 
 void ContactCandidates::rebuild_terrain_chunk(const State& state, const TerrainGrid& grid, int c) {
-  const double radius = kRange + skin_;
   std::int64_t delta = 0;
   const std::size_t last = std::min(terrain_stale_.size(), (c + 1) * kTerrainChunk);
   for (std::size_t k = c * kTerrainChunk; k < last; ++k) {
     const std::uint32_t i = terrain_stale_[k];
-    std::vector<std::uint32_t>& row = terrain_rows_[i];
-    delta -= static_cast<std::int64_t>(row.size());
-    terrain_ref_.col(i) = state.p.col(i);
-    row.clear();
-    grid.gather_within(state.p.col(i), radius, row);
-    delta += static_cast<std::int64_t>(row.size());
+    rebuild_terrain_row(grid, state.p.data() + 3 * static_cast<std::size_t>(i), i, delta);
   }
   chunk_delta_[c] = delta;
+}
+
+// The terrain row of i for its position x, which becomes its reference.
+void ContactCandidates::rebuild_terrain_row(const TerrainGrid& grid, const double* x, std::uint32_t i,
+                                            std::int64_t& entry_change) {
+  std::vector<std::uint32_t>& row = terrain_rows_[i];
+  entry_change -= static_cast<std::int64_t>(row.size());
+  const Eigen::Vector3d at(x[0], x[1], x[2]);
+  terrain_ref_.col(i) = at;
+  row.clear();
+  grid.gather_within(at, kRange + skin_, row);
+  entry_change += static_cast<std::int64_t>(row.size());
 }
 
 void ContactCandidates::finish_terrain() {
@@ -131,9 +137,8 @@ void ContactCandidates::finish_terrain() {
   entries_ = static_cast<std::size_t>(static_cast<std::int64_t>(entries_) + delta);
 }
 
-void ContactCandidates::rebuild_row(const State& state, const CollisionRules& rules, std::uint32_t i,
-                                    std::vector<RowEdit>& edits) {
-  const double* p = state.p.data();
+void ContactCandidates::rebuild_row(const State& state, const double* p, const CollisionRules& rules,
+                                    std::uint32_t i, std::vector<RowEdit>& edits) {
   const double* x = p + 3 * static_cast<std::size_t>(i);
   const double r2 = (kRange + skin_) * (kRange + skin_);
   std::vector<std::uint32_t>& row = moving_rows_[i];
@@ -225,7 +230,7 @@ void ContactCandidates::rebuild_moving_chunk(const State& state, const Collision
     const std::uint32_t i = stale_list_[k];
     chunk.old_entries += moving_rows_[i].size();
     moving_ref_.col(i) = state.p.col(i);
-    rebuild_row(state, rules, i, chunk.edits);
+    rebuild_row(state, state.p.data(), rules, i, chunk.edits);
     chunk.new_entries += moving_rows_[i].size();
   }
 }
@@ -237,24 +242,27 @@ void ContactCandidates::finish_moving() {
     old_entries += edits_[c].old_entries;
     new_entries += edits_[c].new_entries;
   }
-  // The edits touch rows that were not rebuilt: each row's set, kept sorted,
-  // is the same whatever order the edits come in.
-  for (std::size_t c = 0; c < chunks; ++c) {
-    for (const RowEdit& ed : edits_[c].edits) {
-      std::vector<std::uint32_t>& row = moving_rows_[ed.row];
-      const auto it = std::lower_bound(row.begin(), row.end(), ed.j);
-      const bool present = it != row.end() && *it == ed.j;
-      if (ed.add && !present) {
-        row.insert(it, ed.j);
-        ++new_entries;
-      } else if (!ed.add && present) {
-        row.erase(it);
-        ++old_entries;
-      }
-    }
-  }
+  for (std::size_t c = 0; c < chunks; ++c) apply_edits(edits_[c].edits, old_entries, new_entries);
   entries_ = entries_ + new_entries - old_entries;
   for (const std::uint32_t i : stale_list_) moving_stale_[i] = 0;
+}
+
+// The edits touch rows that were not rebuilt: each row's set, kept sorted,
+// is the same whatever order the edits come in.
+void ContactCandidates::apply_edits(const std::vector<RowEdit>& edits, std::size_t& old_entries,
+                                    std::size_t& new_entries) {
+  for (const RowEdit& ed : edits) {
+    std::vector<std::uint32_t>& row = moving_rows_[ed.row];
+    const auto it = std::lower_bound(row.begin(), row.end(), ed.j);
+    const bool present = it != row.end() && *it == ed.j;
+    if (ed.add && !present) {
+      row.insert(it, ed.j);
+      ++new_entries;
+    } else if (!ed.add && present) {
+      row.erase(it);
+      ++old_entries;
+    }
+  }
 }
 
 std::size_t ContactCandidates::bytes() const {
@@ -264,14 +272,15 @@ std::size_t ContactCandidates::bytes() const {
   b += (terrain_stale_.capacity() + stale_list_.capacity() + moved_.capacity() + entered_rows_.capacity()) *
            sizeof(std::uint32_t) +
        moving_stale_.capacity();
-  for (const std::vector<RowScan>* scans : {&scans_, &prescans_}) {
-    for (const RowScan& s : *scans) {
-      b += sizeof(s) + (s.terrain.capacity() + s.moved.capacity()) * sizeof(std::uint32_t) +
-           s.boxes.capacity() * sizeof(BoxPiece);
-    }
+  for (const RowScan& s : scans_) {
+    b += sizeof(s) + (s.terrain.capacity() + s.moved.capacity()) * sizeof(std::uint32_t) +
+         s.boxes.capacity() * sizeof(BoxPiece);
   }
   b += chunk_delta_.capacity() * sizeof(std::int64_t);
   for (const auto& e : edits_) b += sizeof(e) + e.edits.capacity() * sizeof(RowEdit);
+  for (const auto& a : ahead_) {
+    b += sizeof(a) + a.edits.capacity() * sizeof(RowEdit) + a.stale.capacity() * sizeof(std::uint32_t);
+  }
   return b + grid_.bytes() + nearness_.bytes();
 }
 

@@ -45,20 +45,33 @@ class ContactCandidates {
   void update(const State& state, const CollisionRules& rules, const TerrainGrid& grid,
               ThreadPool& pool, const std::vector<int>& part_rows);
 
-  /// The pass over the positions that the next update() begins with, made
-  /// ahead by the step that computes them, piece by piece while they are in
-  /// cache: begin_prescan before the pieces run, prescan(p_next, ...) for
-  /// each piece (rows [begin, end), pieces in row order, from any thread),
-  /// accept_prescan once the step has committed those positions. update()
-  /// then skips its own pass; it makes it whenever no prescan was accepted
-  /// since the last update (another method's step, an exception, a first
-  /// step). The findings are the same either way, so results never depend on
-  /// it. Code that edits positions between steps calls discard_prescan().
-  bool wants_prescan() const { return !first_; }
-  void begin_prescan(int pieces);
-  void prescan(const double* p_next, const CollisionRules& rules, int piece, int begin, int end);
-  void accept_prescan() { prescan_ready_ = true; }
+  /// Work for the next update() done ahead, by the step that computes the
+  /// new positions, piece by piece while they are in cache (the paper
+  /// step's fused phases, after the piece's C has been computed):
+  /// - the rebuilds that need nothing outside the piece's entities: stale
+  ///   terrain rows (a row depends on its particle and the terrain only),
+  ///   and the stale moving rows of an entity that finds its own pairs by
+  ///   scanning itself and is in no other's reach (its rows and edits stay
+  ///   within the entity);
+  /// - then the pass over the piece's rows of the new positions (prescan).
+  /// begin_ahead before the pieces run, ahead(p_next, ...) for each piece
+  /// (whole entities [e0, e1), rows [r0, r1); pieces in row order, from any
+  /// thread), accept_ahead once the step has committed those positions.
+  /// update() then takes the prescan instead of making its own pass; it
+  /// makes it when none was accepted since the last update (another
+  /// method's step, a first step). Each rebuild made ahead is the one the
+  /// next update would make from the same positions, so the lists are the
+  /// same entry for entry (tested). A step that throws after begin_ahead
+  /// must call init() (the lists may hold rows of positions never
+  /// committed). Code that edits positions between steps calls
+  /// discard_prescan(); set_ahead(false) leaves all the work to update().
+  bool wants_ahead() const { return ahead_enabled_ && !first_; }
+  void begin_ahead(int pieces);
+  void ahead(const State& state, const double* p_next, const CollisionRules& rules, const TerrainGrid& grid,
+             int piece, int e0, int e1, int r0, int r1);
+  void accept_ahead();
   void discard_prescan() { prescan_ready_ = false; }
+  void set_ahead(bool on) { ahead_enabled_ = on; }
 
   const std::vector<std::uint32_t>& moving_row(int i) const { return moving_rows_[i]; }
   const std::vector<std::uint32_t>& terrain_row(int i) const { return terrain_rows_[i]; }
@@ -106,8 +119,20 @@ class ContactCandidates {
   // `rows`) that start in part k, the homes for ThreadPool::parallel_items.
   static void chunk_homes(const std::vector<std::uint32_t>& rows, std::size_t chunk,
                           const std::vector<int>& part_rows, std::vector<int>& home);
-  void rebuild_row(const State& state, const CollisionRules& rules, std::uint32_t i,
+  // True when x has moved at least sqrt(limit2) from ref, or is not finite:
+  // the comparison is written so that NaN counts as moved.
+  static bool moved(const double* x, const double* ref, double limit2) {
+    const double dx = x[0] - ref[0], dy = x[1] - ref[1], dz = x[2] - ref[2];
+    return !(dx * dx + dy * dy + dz * dz <= limit2);
+  }
+  // How far (squared) a particle moves before its terrain / moving row is stale.
+  double terrain_limit_sq() const { return (0.9 * skin_) * (0.9 * skin_); }
+  double moving_limit_sq() const { return (kMovingFraction * skin_) * (kMovingFraction * skin_); }
+  void rebuild_terrain_row(const TerrainGrid& grid, const double* x, std::uint32_t i, std::int64_t& entry_change);
+  // Rebuilds the moving row of i from positions p (laid out as State::p).
+  void rebuild_row(const State& state, const double* p, const CollisionRules& rules, std::uint32_t i,
                    std::vector<RowEdit>& edits);
+  void apply_edits(const std::vector<RowEdit>& edits, std::size_t& old_entries, std::size_t& new_entries);
 
   double skin_ = 0.5;
   bool first_ = true;
@@ -116,10 +141,19 @@ class ContactCandidates {
   std::vector<std::vector<std::uint32_t>> terrain_rows_;  // (moving) ascending global j
   std::vector<std::vector<std::uint32_t>> moving_rows_;   // (moving) ascending global j
   bool scan_terrain_ = false, scan_moving_ = false;  // which lists the pass makes (set by update)
-  std::vector<RowScan> scans_;                // scratch: per block of rows
-  std::vector<RowScan> prescans_;             // per piece of the prescan
+  std::vector<RowScan> scans_;                // per block of rows (or piece of the prescan)
+  // One piece's rebuilds made ahead (its prescan goes to scans_[piece]).
+  struct AheadWork {
+    std::vector<RowEdit> edits;         // scratch
+    std::vector<std::uint32_t> stale;   // scratch
+    std::int64_t entry_change = 0, terrain_rebuilt = 0, moving_rebuilt = 0;
+  };
+  void rebuild_own_rows_ahead(const State& state, const double* p_next, const CollisionRules& rules,
+                              Block b, AheadWork& work);
+  std::vector<AheadWork> ahead_;              // per piece of the work ahead
   int prescan_pieces_ = 0;
-  bool prescan_ready_ = false;                // prescans_ hold the current positions' pass
+  bool prescan_ready_ = false;                // ahead_ hold the current positions' pass
+  bool ahead_enabled_ = true;
   std::vector<int> block_row_;                // scratch: first row of each block (and the end)
   std::vector<int> block_home_;               // scratch: first block of each part (and the count)
   std::vector<int> terrain_home_, moving_home_;  // scratch: first chunk of each part (chunk_homes)

@@ -2,7 +2,7 @@
 // the stale terrain rows, the rows that moved far enough for their moving
 // row, and the block's piece of each entity's box. update() makes it as a
 // job of its own, or takes the one the last step's fused phases made of the
-// new positions while they were in cache (the prescan).
+// new positions while they were in cache (the prescan, contacts_ahead.cc).
 #include <algorithm>
 #include <cmath>
 
@@ -17,13 +17,6 @@ namespace {
 // joined in block order).
 constexpr int kScanBlock = 512;
 
-// True when x has moved at least sqrt(limit2) from ref, or is not finite: the
-// comparison is written so that NaN counts as moved.
-bool moved(const double* x, const double* ref, double limit2) {
-  const double dx = x[0] - ref[0], dy = x[1] - ref[1], dz = x[2] - ref[2];
-  return !(dx * dx + dy * dy + dz * dz <= limit2);
-}
-
 }  // namespace
 
 // One pass finds what the rebuilds need. (Three passes, one per question,
@@ -32,9 +25,7 @@ bool moved(const double* x, const double* ref, double limit2) {
 // row), its rows [begin, end) the positions to test.
 void ContactCandidates::scan_block(const double* p, const CollisionRules& rules, int begin, int end,
                                    RowScan& scan) const {
-  const double terrain_limit2 = (0.9 * skin_) * (0.9 * skin_);
-  const double moving_limit = kMovingFraction * skin_;
-  const double moving_limit2 = moving_limit * moving_limit;
+  const double terrain_limit2 = terrain_limit_sq(), moving_limit2 = moving_limit_sq();
   const bool first = first_, terrain = scan_terrain_, moving = scan_moving_;
   const int* owner = rules.layout().owner.data();
   const std::uint8_t* with_terrain = rules.with_terrain_rows();
@@ -118,17 +109,6 @@ void ContactCandidates::join_scans(const std::vector<RowScan>& scans, int blocks
     moved_.insert(moved_.end(), scan.moved.begin(), scan.moved.end());
     for (const BoxPiece& b : scan.boxes) nearness_.widen(b.entity, b.lo, b.hi, b.finite);
   }
-}
-
-void ContactCandidates::begin_prescan(int pieces) {
-  prescan_ready_ = false;
-  if (static_cast<int>(prescans_.size()) < pieces) prescans_.resize(pieces);
-  prescan_pieces_ = pieces;
-}
-
-void ContactCandidates::prescan(const double* p_next, const CollisionRules& rules, int piece, int begin,
-                                int end) {
-  scan_block(p_next, rules, begin, end, prescans_[piece]);
 }
 
 }  // namespace sixmat

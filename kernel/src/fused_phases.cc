@@ -32,7 +32,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // The phases of a part, in the order they run, and the profile's name for each.
-// kPrescan is the next step's pass over the new positions (contacts.h).
+// kPrescan is the next update's work on the new positions (ContactCandidates::ahead).
 enum Stage { kReact, kRemember, kBonds, kContacts, kIntegrate, kPrescan, kStages };
 constexpr std::array<Phase, kStages> kStagePhase = {Phase::React,     Phase::Remember,  Phase::Bonds,
                                                      Phase::Contacts,  Phase::Integrate, Phase::BroadPhase};
@@ -111,8 +111,8 @@ int run_fused_phases(World& world, const RowParts& parts, bool timed, double wei
   std::array<double, kStages> first_part{};
   std::vector<double> piece_seconds(timed ? pieces.size() : 0, 0.0);
   ContactCandidates& contacts = world.contacts;
-  const bool prescan = contacts.wants_prescan();
-  if (prescan) contacts.begin_prescan(static_cast<int>(pieces.size()));
+  const bool ahead = contacts.wants_ahead();
+  if (ahead) contacts.begin_ahead(static_cast<int>(pieces.size()));
   const Clock::time_point start = timed ? Clock::now() : Clock::time_point{};
   world.pool().parallel_items(first_piece, [&](int k) {
     const Clock::time_point piece_start = timed ? Clock::now() : Clock::time_point{};
@@ -135,7 +135,7 @@ int run_fused_phases(World& world, const RowParts& parts, bool timed, double wei
       if (i < r1) runaway[k] = i;
     }
     laps.lap(first_part[kIntegrate]);
-    if (prescan) contacts.prescan(st.p_next.data(), world.collisions, k, r0, r1);
+    if (ahead) contacts.ahead(st, st.p_next.data(), world.collisions, world.grid, k, e0, e1, r0, r1);
     laps.lap(first_part[kPrescan]);
     if (timed) piece_seconds[k] = std::chrono::duration<double>(Clock::now() - piece_start).count();
   });

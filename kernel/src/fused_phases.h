@@ -24,8 +24,9 @@ bool integrate_rows(State& state, double t, int begin, int end);
 /// result, then Remember's. With runaway_limits (divergence.h), each piece
 /// also checks its rows of p_next for a runaway bond; returns the lowest row
 /// with one (state.moving: none), for the caller to raise after the commit.
-/// Each piece also makes the next update's pass over its rows of p_next
-/// (ContactCandidates::prescan); the caller accepts it after the commit.
+/// Each piece also does the next update's work on its rows of p_next
+/// (ContactCandidates::ahead); the caller accepts it after the commit, or
+/// resets the candidates when this throws.
 int run_fused_phases(World& world, const RowParts& parts, bool timed, double weight,
                      const std::vector<double>* runaway_limits = nullptr);
 

@@ -157,9 +157,16 @@ void paper_step(World& world) {
     // part (with the runaway check of the new positions).
     update_candidates(world);
     const std::vector<double>* limits = check_stretch ? runaway_limits(world) : nullptr;
-    runaway = run_fused_phases(world, parts, timed, kProfileWeight, limits);
+    const bool ahead = world.contacts.wants_ahead();
+    try {
+      runaway = run_fused_phases(world, parts, timed, kProfileWeight, limits);
+    } catch (...) {
+      // Rows rebuilt ahead may be of positions that are never committed.
+      if (ahead) world.contacts.init(st, world.contacts.skin());
+      throw;
+    }
     st.commit();
-    if (world.contacts.wants_prescan()) world.contacts.accept_prescan();
+    if (ahead) world.contacts.accept_ahead();
   } else {
     run_phases_one_by_one(world, timed);
     st.commit();

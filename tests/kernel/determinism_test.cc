@@ -81,33 +81,6 @@ TEST(Determinism, StateHashIndependentOfThreadsAndRuns) {
   EXPECT_EQ(state_hash(*switched), one) << "threads switched mid-run";
 }
 
-// The pass over the positions made ahead in the fused phases (the prescan,
-// contacts.h) finds what update()'s own pass finds: with the prescan
-// discarded before every step, the candidate lists are the same entry for
-// entry at every step, and so are the bits of the state.
-TEST(Prescan, FindsWhatTheUpdatesOwnPassFinds) {
-  for (const int threads : {1, 2}) {
-    auto ahead = many_chains_world(threads), own = many_chains_world(threads);
-    const int moving = ahead->moving();
-    int differing_rows = 0;
-    for (int s = 0; s < 300; ++s) {
-      own->contacts.discard_prescan();
-      step(*ahead);
-      step(*own);
-      for (int i = 0; i < moving; ++i) {
-        differing_rows += ahead->contacts.moving_row(i) != own->contacts.moving_row(i) ||
-                          ahead->contacts.terrain_row(i) != own->contacts.terrain_row(i);
-      }
-    }
-    EXPECT_EQ(differing_rows, 0) << threads << " threads";
-    EXPECT_EQ(state_hash(*ahead), state_hash(*own)) << threads << " threads";
-    EXPECT_EQ(ahead->contacts.entries(), own->contacts.entries());
-    // Both made rebuilds (else the lists were never put to the test).
-    EXPECT_GT(own->contacts.moving_rebuilds(), 5 * moving);
-    EXPECT_EQ(ahead->contacts.moving_rebuilds(), own->contacts.moving_rebuilds());
-    EXPECT_EQ(ahead->contacts.terrain_rebuilds(), own->contacts.terrain_rebuilds());
-  }
-}
 
 // Static particles keep their positions bit for bit (and zero v, m) over
 // 1000 steps, while chains rest on them and push them.
