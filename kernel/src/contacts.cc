@@ -279,7 +279,7 @@ std::size_t ContactCandidates::bytes() const {
   b += chunk_delta_.capacity() * sizeof(std::int64_t);
   for (const auto& e : edits_) b += sizeof(e) + e.edits.capacity() * sizeof(RowEdit);
   for (const auto& a : ahead_) {
-    b += sizeof(a) + a.edits.capacity() * sizeof(RowEdit) + a.stale.capacity() * sizeof(std::uint32_t);
+    b += sizeof(a) + a.edits.capacity() * sizeof(RowEdit);
   }
   return b + grid_.bytes() + nearness_.bytes();
 }

@@ -48,14 +48,12 @@ class ContactCandidates {
   /// Work for the next update() done ahead, by the step that computes the
   /// new positions, piece by piece while they are in cache (the paper
   /// step's fused phases, after the piece's C has been computed):
-  /// - the rebuilds that need nothing outside the piece's entities: stale
-  ///   terrain rows (a row depends on its particle and the terrain only),
-  ///   and the stale moving rows of an entity that finds its own pairs by
-  ///   scanning itself and is in no other's reach (its rows and edits stay
-  ///   within the entity);
-  /// - then the pass over the piece's rows of the new positions (prescan).
+  /// - the pass over the piece's rows of the new positions (prescan);
+  /// - the rebuilds of the stale moving rows of an entity that finds its own
+  ///   pairs by scanning itself and is in no other's reach (its rows and
+  ///   edits stay within the entity), struck from the prescan's list.
   /// begin_ahead before the pieces run, ahead(p_next, ...) for each piece
-  /// (whole entities [e0, e1), rows [r0, r1); pieces in row order, from any
+  /// (rows [r0, r1) of whole entities; pieces in row order, from any
   /// thread), accept_ahead once the step has committed those positions.
   /// update() then takes the prescan instead of making its own pass; it
   /// makes it when none was accepted since the last update (another
@@ -67,8 +65,7 @@ class ContactCandidates {
   /// discard_prescan(); set_ahead(false) leaves all the work to update().
   bool wants_ahead() const { return ahead_enabled_ && !first_; }
   void begin_ahead(int pieces);
-  void ahead(const State& state, const double* p_next, const CollisionRules& rules, const TerrainGrid& grid,
-             int piece, int e0, int e1, int r0, int r1);
+  void ahead(const State& state, const double* p_next, const CollisionRules& rules, int piece, int r0, int r1);
   void accept_ahead();
   void discard_prescan() { prescan_ready_ = false; }
   void set_ahead(bool on) { ahead_enabled_ = on; }
@@ -144,12 +141,11 @@ class ContactCandidates {
   std::vector<RowScan> scans_;                // per block of rows (or piece of the prescan)
   // One piece's rebuilds made ahead (its prescan goes to scans_[piece]).
   struct AheadWork {
-    std::vector<RowEdit> edits;         // scratch
-    std::vector<std::uint32_t> stale;   // scratch
-    std::int64_t entry_change = 0, terrain_rebuilt = 0, moving_rebuilt = 0;
+    std::vector<RowEdit> edits;  // scratch
+    std::int64_t entry_change = 0, moving_rebuilt = 0;
   };
-  void rebuild_own_rows_ahead(const State& state, const double* p_next, const CollisionRules& rules,
-                              Block b, AheadWork& work);
+  bool rebuild_own_rows_ahead(const State& state, const double* p_next, const CollisionRules& rules, Block b,
+                              const std::uint32_t* stale, const std::uint32_t* stale_end, AheadWork& work);
   std::vector<AheadWork> ahead_;              // per piece of the work ahead
   int prescan_pieces_ = 0;
   bool prescan_ready_ = false;                // ahead_ hold the current positions' pass

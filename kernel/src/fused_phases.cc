@@ -135,7 +135,7 @@ int run_fused_phases(World& world, const RowParts& parts, bool timed, double wei
       if (i < r1) runaway[k] = i;
     }
     laps.lap(first_part[kIntegrate]);
-    if (ahead) contacts.ahead(st, st.p_next.data(), world.collisions, world.grid, k, e0, e1, r0, r1);
+    if (ahead) contacts.ahead(st, st.p_next.data(), world.collisions, k, r0, r1);
     laps.lap(first_part[kPrescan]);
     if (timed) piece_seconds[k] = std::chrono::duration<double>(Clock::now() - piece_start).count();
   });

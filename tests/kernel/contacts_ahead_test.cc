@@ -1,7 +1,6 @@
 // The broad phase's work done ahead by the paper step (ContactCandidates::
-// ahead, contacts.h): the stale terrain rows, the stale rows of entities
-// outside the moving grid, and the pass over the new positions, made in the
-// fused pieces. Each is the rebuild the next update would make from the
+// ahead, contacts.h): the pass over the new positions and the stale rows of
+// entities outside the moving grid, made in the fused pieces. Each is the rebuild the next update would make from the
 // same positions, so a world stepped with it and one stepped without have
 // the same candidate lists entry for entry once the step's update has run
 // (the lists C uses), and the same bits, on any thread count. The scene makes every case happen: chains that
