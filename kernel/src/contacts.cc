@@ -113,21 +113,14 @@ void ContactCandidates::rebuild_terrain_chunk(const State& state, const TerrainG
   const std::size_t last = std::min(terrain_stale_.size(), (c + 1) * kTerrainChunk);
   for (std::size_t k = c * kTerrainChunk; k < last; ++k) {
     const std::uint32_t i = terrain_stale_[k];
-    rebuild_terrain_row(grid, state.p.data() + 3 * static_cast<std::size_t>(i), i, delta);
+    std::vector<std::uint32_t>& row = terrain_rows_[i];
+    delta -= static_cast<std::int64_t>(row.size());
+    terrain_ref_.col(i) = state.p.col(i);
+    row.clear();
+    grid.gather_within(state.p.col(i), kRange + skin_, row);
+    delta += static_cast<std::int64_t>(row.size());
   }
   chunk_delta_[c] = delta;
-}
-
-// The terrain row of i for its position x, which becomes its reference.
-void ContactCandidates::rebuild_terrain_row(const TerrainGrid& grid, const double* x, std::uint32_t i,
-                                            std::int64_t& entry_change) {
-  std::vector<std::uint32_t>& row = terrain_rows_[i];
-  entry_change -= static_cast<std::int64_t>(row.size());
-  const Eigen::Vector3d at(x[0], x[1], x[2]);
-  terrain_ref_.col(i) = at;
-  row.clear();
-  grid.gather_within(at, kRange + skin_, row);
-  entry_change += static_cast<std::int64_t>(row.size());
 }
 
 void ContactCandidates::finish_terrain() {
@@ -212,7 +205,8 @@ int ContactCandidates::list_moving(const State& state, const CollisionRules& rul
   moving_rebuilds_ += static_cast<std::int64_t>(stale_list_.size());
   // Re-bin the stale particles at their new reference positions (serial: the
   // grid is shared), then rebuild their rows in parallel chunks (which also
-  // move their reference positions: only scan_rows reads them).
+  // move their reference positions: only the pass over the positions and
+  // the rebuilds ahead read them, outside this job).
   for (const std::uint32_t i : stale_list_) {
     if (gridded(rules, layout.owner[i])) grid_.place(i, p + 3 * static_cast<std::size_t>(i));
   }

@@ -125,7 +125,6 @@ class ContactCandidates {
   // How far (squared) a particle moves before its terrain / moving row is stale.
   double terrain_limit_sq() const { return (0.9 * skin_) * (0.9 * skin_); }
   double moving_limit_sq() const { return (kMovingFraction * skin_) * (kMovingFraction * skin_); }
-  void rebuild_terrain_row(const TerrainGrid& grid, const double* x, std::uint32_t i, std::int64_t& entry_change);
   // Rebuilds the moving row of i from positions p (laid out as State::p).
   void rebuild_row(const State& state, const double* p, const CollisionRules& rules, std::uint32_t i,
                    std::vector<RowEdit>& edits);
