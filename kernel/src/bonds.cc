@@ -28,10 +28,12 @@ void BondRows::build(const State& state, const BlockLayout& layout) {
     }
   }
   build_pairs();
+  lanes.build(layout, row_start, col, rest_sq);
 }
 
 void BondRows::build_pairs() {
   const std::uint32_t rows = static_cast<std::uint32_t>(row_start.size() - 1);
+  lanes.clear();
   row_pairs.assign(1, 0);
   row_contiguous.assign(rows, 1);
   pair_j.clear();
@@ -83,7 +85,7 @@ std::size_t BondRows::bytes() const {
                   (rest_sq.capacity() + pair_rest_sq.capacity() + entry_sign.capacity()) * sizeof(double) +
                   row_contiguous.capacity() + row_simple.capacity();
   for (const auto* v : {&px, &py, &pz, &tx, &ty, &tz}) b += v->capacity() * sizeof(double);
-  return b;
+  return b + lanes.bytes();
 }
 
 void gather_bond_positions(const BondRows& bonds, const State& state, int begin, int end) {
@@ -189,6 +191,30 @@ void compute_bond_forces(const BondRows& bonds, const State&, int begin, int end
     bond(0, i) = bx;
     bond(1, i) = by;
     bond(2, i) = bz;
+  }
+}
+
+void compute_entity_bonds(const BondRows& bonds, const State& state, const BlockLayout& layout, int e0, int e1,
+                          Eigen::Matrix3Xd& bond, LaneKernel kernel) {
+  const std::vector<int>& group_of = bonds.lanes.group_of;
+  for (int e = e0; e < e1;) {
+    const int g = group_of.empty() ? -1 : group_of[e];
+    if (g >= 0) {
+      compute_lane_group(bonds.lanes, layout, g, e, e1, state.p.data(), bond.data(), kernel);
+      const BondLanes::Group& group = bonds.lanes.groups[g];
+      e = std::min(e1, group.first_entity + group.lanes);
+      continue;
+    }
+    // A run of entities outside the groups: their rows by the pair path.
+    int end = e + 1;
+    while (end < e1 && (group_of.empty() || group_of[end] < 0)) ++end;
+    const int r0 = layout.entities[e].block.first;
+    const Block last = layout.entities[end - 1].block;
+    const int r1 = last.first + last.count;
+    gather_bond_positions(bonds, state, r0, r1);
+    compute_bond_terms(bonds, r0, r1);
+    compute_bond_forces(bonds, state, r0, r1, bond);
+    e = end;
   }
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "blocks.h"
+#include "bond_lanes.h"
 #include "state.h"
 
 namespace sixmat {
@@ -29,6 +30,9 @@ struct BondRows {
   std::vector<double> entry_sign;            // (entries) +1 or -1: the entry takes sign * term
   std::vector<std::uint8_t> row_simple;      // (moving) 1: mirrors first, then own pairs in order
 
+  // Copies of one shape in SIMD lanes (bond_lanes.h), for the fused step.
+  BondLanes lanes;
+
   // Scratch of one step: positions as separate coordinate arrays (moving),
   // and each pair's term (pairs).
   mutable std::vector<double> px, py, pz, tx, ty, tz;
@@ -36,7 +40,8 @@ struct BondRows {
   /// Builds rows from each entity's bond rule over its placed p0. Bonds never
   /// cross entities (model.md section 4).
   void build(const State& state, const BlockLayout& layout);
-  /// Derives the pair lists from the rows (after build, or after editing rows in tests).
+  /// Derives the pair lists from the rows (after build, or after editing rows
+  /// in tests), and drops the lane groups, which build makes from the layout.
   void build_pairs();
   std::size_t entries() const { return col.size(); }
   std::size_t pairs() const { return pair_j.size(); }
@@ -49,6 +54,12 @@ void gather_bond_positions(const BondRows& bonds, const State& state, int begin,
 /// The term (p_j - p_i)(1 - L0^2/|p_j - p_i|^2) of the pairs of rows [begin, end)
 /// into tx, ty, tz (zero for a coincident pair).
 void compute_bond_terms(const BondRows& bonds, int begin, int end);
+
+/// B for the rows of entities [e0, e1): entities in lane groups through
+/// them, the others by the pair path (the three functions above), with the
+/// same bits.
+void compute_entity_bonds(const BondRows& bonds, const State& state, const BlockLayout& layout, int e0, int e1,
+                          Eigen::Matrix3Xd& bond, LaneKernel kernel = best_lane_kernel());
 
 /// B for moving rows [begin, end) from the pair terms: bond.col(i) = sum_j b_ij (p_j - p_i)(1 - L0^2 / |p_j - p_i|^2),
 /// summed in ascending j; a coincident pair contributes zero.

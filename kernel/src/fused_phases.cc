@@ -123,9 +123,7 @@ int run_fused_phases(World& world, const RowParts& parts, bool timed, double wei
     laps.lap(first_part[kReact]);
     remember.run(world.layout, e0, e1, st.m_next, [&](int e) { remember_entity(world, e); });
     laps.lap(first_part[kRemember]);
-    gather_bond_positions(world.bonds, st, r0, r1);
-    compute_bond_terms(world.bonds, r0, r1);
-    compute_bond_forces(world.bonds, st, r0, r1, st.bond);
+    compute_entity_bonds(world.bonds, st, world.layout, e0, e1, st.bond);
     laps.lap(first_part[kBonds]);
     compute_contact_forces(world.contacts, st, r0, r1, st.contact);
     laps.lap(first_part[kContacts]);

@@ -1,0 +1,153 @@
+// B of copies side by side in SIMD lanes (bond_lanes.h): which entities are
+// grouped, and that every kernel gives the bits of the pair path and of the
+// literal sum of model.md section 1, for any cut of the entities (the fused
+// step's pieces may start or end inside a group).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "bonds.h"
+#include "dense_reference.h"
+#include "scenes.h"
+
+namespace sixmat::testing {
+namespace {
+
+// An asymmetric b (one of a few patterns) over n particles in a loose
+// cluster drawn from seed (row i = what acts on i).
+std::shared_ptr<MatrixEntity> lopsided(int n, int pattern, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  Eigen::Matrix3Xd p0(3, n);
+  for (int i = 0; i < n; ++i) p0.col(i) = Eigen::Vector3d(u(rng), u(rng) + 6.0, u(rng));
+  std::vector<std::vector<char>> b(n, std::vector<char>(n, 0)), c(n, std::vector<char>(n, 0));
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) b[i][j] = i != j && (i * 7 + j * 3 + pattern) % 4 != 0;
+  }
+  return std::make_shared<MatrixEntity>(p0, b, c, Eigen::Matrix3Xd::Zero(3, n), Eigen::VectorXd::Constant(n, 0.9),
+                                        false, false);
+}
+
+// Entities, in layout order:
+//   0-2 chains of 40 (a group of 3)         3 a chain of 30 (alone)
+//   4-13 chains of 40 (groups of 8 and 2)   14 lopsided, pattern 1 (alone)
+//   15-16 lopsided, pattern 2, different clusters (a group of 2: the same b,
+//         other rest lengths)              17 a chain of 40 with a longer reach (alone)
+// with the positions stirred, and one bonded pair of entity 5 made coincident.
+std::unique_ptr<World> mixed_world() {
+  WorldBuilder builder;
+  int e = 0;
+  auto chain = [&](int n, double reach) {
+    Placement placement;
+    placement.position = Eigen::Vector3d(7.0 * e, 4.0, 0.0);
+    builder.add_entity("chain" + std::to_string(e++), "test",
+                       std::make_shared<ChainEntity>(n, 0.3, reach, Eigen::Vector3d::Zero()), placement);
+  };
+  auto matrix = [&](int pattern, unsigned seed) {
+    Placement placement;
+    placement.position = Eigen::Vector3d(7.0 * e, 0.0, 0.0);
+    builder.add_entity("matrix" + std::to_string(e++), "test", lopsided(12, pattern, seed), placement);
+  };
+  for (int k = 0; k < 3; ++k) chain(40, 2.5);
+  chain(30, 2.5);
+  for (int k = 0; k < 10; ++k) chain(40, 2.5);
+  matrix(1, 1);
+  matrix(2, 2);
+  matrix(2, 3);
+  chain(40, 3.1);
+  auto world = builder.build(WorldSettings{});
+  std::mt19937 rng(7);
+  std::normal_distribution<double> jitter(0.0, 0.05);
+  State& st = world->state;
+  for (int i = 0; i < st.moving; ++i) {
+    for (int a = 0; a < 3; ++a) st.p(a, i) += jitter(rng);
+  }
+  const int i5 = world->layout.entities[5].block.first + 10;
+  st.p.col(i5 + 1) = st.p.col(i5);  // bonded (0.3 apart at rest), now coincident
+  return world;
+}
+
+Eigen::Matrix3Xd pair_path(const World& world) {
+  const State& st = world.state;
+  Eigen::Matrix3Xd bond = Eigen::Matrix3Xd::Constant(3, st.moving, -7.0);
+  gather_bond_positions(world.bonds, st, 0, st.moving);
+  compute_bond_terms(world.bonds, 0, st.moving);
+  compute_bond_forces(world.bonds, st, 0, st.moving, bond);
+  return bond;
+}
+
+bool same_bits(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+std::vector<LaneKernel> kernels_here() {
+  std::vector<LaneKernel> k;
+  for (const LaneKernel kernel : {LaneKernel::Portable, LaneKernel::Avx2, LaneKernel::Avx512}) {
+    if (lane_kernel_runs_here(kernel)) k.push_back(kernel);
+  }
+  return k;
+}
+
+TEST(BondLanes, GroupsRunsOfAlikeEntitiesUpToEightLanes) {
+  const auto world = mixed_world();
+  const BondLanes& lanes = world->bonds.lanes;
+  const std::vector<int> expected_group = {0, 0, 0, -1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, -1, 3, 3, -1};
+  EXPECT_EQ(lanes.group_of, expected_group);
+  ASSERT_EQ(lanes.groups.size(), 4u);
+  EXPECT_EQ(lanes.groups[0].lanes, 3);
+  EXPECT_EQ(lanes.groups[1].lanes, 8);
+  EXPECT_EQ(lanes.groups[2].first_entity, 12);
+  EXPECT_EQ(lanes.groups[2].lanes, 2);
+  EXPECT_EQ(lanes.groups[3].rows, 12);
+}
+
+TEST(BondLanes, EveryKernelAndCutGivesThePairPathsBits) {
+  const auto world = mixed_world();
+  const State& st = world->state;
+  const Eigen::Matrix3Xd expected = pair_path(*world);
+  const int entities = static_cast<int>(world->layout.entities.size());
+  ASSERT_GE(kernels_here().size(), 1u);
+  for (const LaneKernel kernel : kernels_here()) {
+    // Whole; cut at every entity (each piece one entity: every group split
+    // lane by lane); cut in threes (pieces starting and ending inside groups).
+    for (const int piece : {entities, 1, 3}) {
+      Eigen::Matrix3Xd bond = Eigen::Matrix3Xd::Constant(3, st.moving, -7.0);
+      for (int e0 = 0; e0 < entities; e0 += piece) {
+        compute_entity_bonds(world->bonds, st, world->layout, e0, std::min(entities, e0 + piece), bond, kernel);
+      }
+      EXPECT_TRUE(same_bits(bond, expected)) << "kernel " << static_cast<int>(kernel) << ", pieces of " << piece;
+    }
+  }
+  // The coincident pair contributes zero, not NaN.
+  EXPECT_TRUE(expected.allFinite());
+}
+
+TEST(BondLanes, EqualsTheLiteralSumInAscendingJ) {
+  const auto world = mixed_world();
+  const State& st = world->state;
+  const DenseReference dense(*world);
+  Eigen::Matrix3Xd bond(3, st.moving);
+  compute_entity_bonds(world->bonds, st, world->layout, 0, static_cast<int>(world->layout.entities.size()), bond);
+  int compared = 0;
+  for (int i = 0; i < st.moving; ++i) {
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    for (int j = 0; j < dense.size(); ++j) {
+      if (!dense.b(i, j)) continue;
+      const Eigen::Vector3d d = st.p.col(j) - st.p.col(i);
+      const Eigen::Vector3d d0 = st.p0.col(j) - st.p0.col(i);
+      const double r2 = d.x() * d.x() + d.y() * d.y() + d.z() * d.z();
+      const double rest = d0.x() * d0.x() + d0.y() * d0.y() + d0.z() * d0.z();
+      const double f = r2 == 0.0 ? 0.0 : 1.0 - rest / r2;
+      for (int a = 0; a < 3; ++a) b[a] += d[a] * f;
+    }
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_EQ(bond(a, i), b[a]) << world->layout.describe(i) << ", axis " << a;
+    }
+    ++compared;
+  }
+  EXPECT_EQ(compared, st.moving);
+}
+
+}  // namespace
+}  // namespace sixmat::testing
