@@ -88,6 +88,7 @@ void cut_pieces(const BlockLayout& layout, const RowParts& parts, std::vector<Pi
       const int goal = parts.row_begin[k] + static_cast<int>(static_cast<long long>(rows) * (q + 1) / count);
       const int e_start = e;
       while (e < e_end && (q == count - 1 || layout.entities[e].block.first < goal || e == e_start)) ++e;
+      if (q < count - 1) e = parts.snap_to_group(layout, e, e_start, e_end, goal);
       const int r0 = layout.entities[e_start].block.first;
       const int r1 = e < e_end ? layout.entities[e].block.first : parts.row_begin[k + 1];
       pieces.push_back({e_start, e, r0, r1, k});

@@ -14,6 +14,14 @@ void RowParts::build(const BlockLayout& layout, const BondRows& bonds, int part_
   parts = std::max(1, part_count);
   const int entities = static_cast<int>(layout.entities.size());
   work_.assign(entities, 0.0);
+  group_first_.resize(entities);
+  group_end_.resize(entities);
+  for (int e = 0; e < entities; ++e) {
+    const int g = bonds.lanes.group_of.empty() ? -1 : bonds.lanes.group_of[e];
+    const BondLanes::Group* group = g >= 0 ? &bonds.lanes.groups[g] : nullptr;
+    group_first_[e] = group ? group->first_entity : e;
+    group_end_[e] = group ? group->first_entity + group->lanes : e + 1;
+  }
   for (int e = 0; e < entities; ++e) {
     const Block b = layout.entities[e].block;
     double w = kRowWork * b.count;
@@ -71,6 +79,15 @@ void RowParts::rebalance(const BlockLayout& layout, const std::vector<double>& s
     for (int e = entity_begin[k]; e < entity_begin[k + 1]; ++e) work_[e] *= factor;
   }
   cut(layout);
+}
+
+int RowParts::snap_to_group(const BlockLayout& layout, int e, int lo, int hi, int goal) const {
+  if (e >= static_cast<int>(group_first_.size()) || group_first_[e] >= e) return e;
+  const int a = group_first_[e], b = group_end_[e];
+  auto row = [&](int x) { return x < static_cast<int>(layout.entities.size()) ? layout.entities[x].block.first : layout.moving; };
+  const bool a_ok = a > lo, b_ok = b <= hi;
+  if (a_ok && (!b_ok || goal - row(a) <= row(b) - goal)) return a;
+  return b_ok ? b : e;
 }
 
 void cut_into_blocks(const std::vector<int>& part_rows, int size, std::vector<int>& start,

@@ -43,9 +43,20 @@ struct RowParts {
   static constexpr double kMaxCorrection = 1.5;
   static constexpr double kCorrectionWeight = 0.3;
 
+  /// A piece's cut before entity `e` moved off the inside of
+  /// a lane group (bond_lanes.h) to the group boundary nearer `goal` in
+  /// rows, if that one lies within [lo, hi] (else e): a group cut in two is
+  /// computed in full by both sides (each keeps its own lanes). Parts are
+  /// not snapped: that would shift up to half a group's work from one
+  /// thread to the other to save a tenth of it.
+  int snap_to_group(const BlockLayout& layout, int e, int lo, int hi, int goal) const;
+
  private:
   void cut(const BlockLayout& layout);
   std::vector<double> work_;  // (entities) estimated work of each entity
+  // (entities) first entity of the lane group holding each, and one past its
+  // last (the entity itself and the next outside a group).
+  std::vector<int> group_first_, group_end_;
 };
 
 /// Each part of `part_rows` (parts + 1 row starts, from 0 to the row count)

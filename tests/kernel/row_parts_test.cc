@@ -60,6 +60,20 @@ TEST(RowParts, EqualEntitiesSplitEvenly) {
   EXPECT_EQ(parts.row_begin, (std::vector<int>{0, 160, 320, 480}));
 }
 
+TEST(RowParts, PieceCutsMoveToTheNearerLaneGroupBoundary) {
+  // 12 chains of 40: lane groups of entities [0, 8) and [8, 12).
+  auto world = chains_world(std::vector<int>(12, 40), 1);
+  const RowParts& parts = world->row_parts();
+  const BlockLayout& layout = world->layout;
+  ASSERT_EQ(world->bonds.lanes.groups.size(), 2u);
+  EXPECT_EQ(parts.snap_to_group(layout, 3, 0, 12, 120), 8) << "the start is the piece's own";
+  EXPECT_EQ(parts.snap_to_group(layout, 3, -1, 12, 120), 0) << "row 120 is nearer the group's start (0) than its end (320)";
+  EXPECT_EQ(parts.snap_to_group(layout, 6, -1, 12, 240), 8);
+  EXPECT_EQ(parts.snap_to_group(layout, 6, 0, 7, 240), 6) << "the end lies past the piece's part";
+  EXPECT_EQ(parts.snap_to_group(layout, 8, 0, 12, 300), 8) << "already at a boundary";
+  EXPECT_EQ(parts.snap_to_group(layout, 10, 0, 12, 420), 12);
+}
+
 TEST(RowParts, UnequalEntitiesBalancedByWork) {
   // 6 long chains then 18 short ones: the cut falls where the work halves,
   // not where the entity count does.
