@@ -29,6 +29,14 @@ void BondRows::build(const State& state, const BlockLayout& layout) {
   }
   build_pairs();
   lanes.build(layout, row_start, col, rest_sq);
+  // The fused step takes entities outside the lane groups by the pair path.
+  if (std::find(lanes.group_of.begin(), lanes.group_of.end(), -1) != lanes.group_of.end()) size_world_scratch();
+}
+
+void BondRows::size_world_scratch() const {
+  if (px.size() == row_contiguous.size() && tx.size() == pair_j.size()) return;
+  for (auto* v : {&px, &py, &pz}) v->assign(row_contiguous.size(), 0.0);
+  for (auto* v : {&tx, &ty, &tz}) v->assign(pair_j.size(), 0.0);
 }
 
 void BondRows::build_pairs() {
@@ -75,8 +83,12 @@ void BondRows::build_pairs() {
       if (!ok) row_simple[i] = 0;
     }
   }
-  for (auto* v : {&tx, &ty, &tz}) v->assign(pair_j.size(), 0.0);
-  for (auto* v : {&px, &py, &pz}) v->assign(rows, 0.0);
+  // The pair path's scratch is sized where it will run (size_world_scratch):
+  // a crowd's lane groups never need it.
+  for (auto* v : {&px, &py, &pz, &tx, &ty, &tz}) {
+    v->clear();
+    v->shrink_to_fit();
+  }
 }
 
 std::size_t BondRows::bytes() const {

@@ -33,8 +33,10 @@ struct BondRows {
   // Copies of one shape in SIMD lanes (bond_lanes.h), for the fused step.
   BondLanes lanes;
 
-  // Scratch of one step: positions as separate coordinate arrays (moving),
-  // and each pair's term (pairs).
+  // Scratch of the pair path (the three functions at the end): positions as
+  // separate coordinate arrays (moving) and each pair's term (pairs). Sized
+  // by build when an entity is in no lane group, else empty until
+  // size_world_scratch().
   mutable std::vector<double> px, py, pz, tx, ty, tz;
 
   /// Builds rows from each entity's bond rule over its placed p0. Bonds never
@@ -46,9 +48,12 @@ struct BondRows {
   std::size_t entries() const { return col.size(); }
   std::size_t pairs() const { return pair_j.size(); }
   std::size_t bytes() const;
+  /// Sizes the pair path's scratch for every row (before that path's jobs start).
+  void size_world_scratch() const;
 };
 
-/// Copies the moving positions into px, py, pz (once per step, before the terms).
+/// The pair path (after size_world_scratch, or a build that sized it):
+/// copies the moving positions into px, py, pz (once per step, before the terms).
 void gather_bond_positions(const BondRows& bonds, const State& state, int begin, int end);
 
 /// The term (p_j - p_i)(1 - L0^2/|p_j - p_i|^2) of the pairs of rows [begin, end)

@@ -75,6 +75,7 @@ void evaluate_forces(World& world) {
   update_candidates(world);
   {
     PhaseTimer t(world.profile, Phase::Bonds, timed, kProfileWeight);
+    world.bonds.size_world_scratch();
     world.pool().parallel_for(st.moving, [&](int b, int e) {
       gather_bond_positions(world.bonds, st, b, e);
     }, 8192);

@@ -71,6 +71,7 @@ std::unique_ptr<World> mixed_world() {
 Eigen::Matrix3Xd pair_path(const World& world) {
   const State& st = world.state;
   Eigen::Matrix3Xd bond = Eigen::Matrix3Xd::Constant(3, st.moving, -7.0);
+  world.bonds.size_world_scratch();
   gather_bond_positions(world.bonds, st, 0, st.moving);
   compute_bond_terms(world.bonds, 0, st.moving);
   compute_bond_forces(world.bonds, st, 0, st.moving, bond);
@@ -100,6 +101,22 @@ TEST(BondLanes, GroupsRunsOfAlikeEntitiesUpToEightLanes) {
   EXPECT_EQ(lanes.groups[2].first_entity, 12);
   EXPECT_EQ(lanes.groups[2].lanes, 2);
   EXPECT_EQ(lanes.groups[3].rows, 12);
+  // Entities outside the groups take the pair path: its scratch is there.
+  EXPECT_EQ(static_cast<int>(world->bonds.tx.size()), static_cast<int>(world->bonds.pairs()));
+}
+
+TEST(BondLanes, ACrowdOfCopiesNeedsNoPairScratch) {
+  WorldBuilder builder;
+  for (int e = 0; e < 16; ++e) {
+    Placement placement;
+    placement.position = Eigen::Vector3d(3.0 * e, 4.0, 0.0);
+    builder.add_entity("chain" + std::to_string(e), "test",
+                       std::make_shared<ChainEntity>(20, 0.3, 2.5, Eigen::Vector3d::Zero()), placement);
+  }
+  auto world = builder.build(WorldSettings{});
+  EXPECT_EQ(world->bonds.lanes.groups.size(), 2u);
+  EXPECT_TRUE(world->bonds.tx.empty());
+  EXPECT_TRUE(world->bonds.px.empty());
 }
 
 TEST(BondLanes, EveryKernelAndCutGivesThePairPathsBits) {
