@@ -29,8 +29,14 @@ void BondRows::build(const State& state, const BlockLayout& layout) {
   }
   build_pairs();
   lanes.build(layout, row_start, col, rest_sq);
-  // The fused step takes entities outside the lane groups by the pair path.
-  if (std::find(lanes.group_of.begin(), lanes.group_of.end(), -1) != lanes.group_of.end()) size_world_scratch();
+  // The fused step takes only entities outside the lane groups by the pair
+  // path; with none, its scratch waits for a step that cuts rows evenly.
+  if (std::find(lanes.group_of.begin(), lanes.group_of.end(), -1) == lanes.group_of.end()) {
+    for (auto* v : {&px, &py, &pz, &tx, &ty, &tz}) {
+      v->clear();
+      v->shrink_to_fit();
+    }
+  }
 }
 
 void BondRows::size_world_scratch() const {
@@ -83,12 +89,8 @@ void BondRows::build_pairs() {
       if (!ok) row_simple[i] = 0;
     }
   }
-  // The pair path's scratch is sized where it will run (size_world_scratch):
-  // a crowd's lane groups never need it.
-  for (auto* v : {&px, &py, &pz, &tx, &ty, &tz}) {
-    v->clear();
-    v->shrink_to_fit();
-  }
+  // Without lane groups every row takes the pair path.
+  size_world_scratch();
 }
 
 std::size_t BondRows::bytes() const {

@@ -34,8 +34,8 @@ struct BondRows {
   BondLanes lanes;
 
   // Scratch of the pair path (the three functions at the end): positions as
-  // separate coordinate arrays (moving) and each pair's term (pairs). Sized
-  // by build when an entity is in no lane group, else empty until
+  // separate coordinate arrays (moving) and each pair's term (pairs). Empty
+  // after a build that put every entity in a lane group, until
   // size_world_scratch().
   mutable std::vector<double> px, py, pz, tx, ty, tz;
 
@@ -52,7 +52,7 @@ struct BondRows {
   void size_world_scratch() const;
 };
 
-/// The pair path (after size_world_scratch, or a build that sized it):
+/// The pair path (with its scratch sized: see px above):
 /// copies the moving positions into px, py, pz (once per step, before the terms).
 void gather_bond_positions(const BondRows& bonds, const State& state, int begin, int end);
 

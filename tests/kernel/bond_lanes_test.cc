@@ -10,6 +10,7 @@
 #include "bonds.h"
 #include "dense_reference.h"
 #include "scenes.h"
+#include "step.h"
 
 namespace sixmat::testing {
 namespace {
@@ -113,10 +114,20 @@ TEST(BondLanes, ACrowdOfCopiesNeedsNoPairScratch) {
     builder.add_entity("chain" + std::to_string(e), "test",
                        std::make_shared<ChainEntity>(20, 0.3, 2.5, Eigen::Vector3d::Zero()), placement);
   }
-  auto world = builder.build(WorldSettings{});
+  auto world = builder.build(WorldSettings{}), twin = builder.build(WorldSettings{});
   EXPECT_EQ(world->bonds.lanes.groups.size(), 2u);
   EXPECT_TRUE(world->bonds.tx.empty());
   EXPECT_TRUE(world->bonds.px.empty());
+  // Pairs derived again (as after editing rows) drop the groups: every row
+  // then takes the pair path, whose scratch is back, with the same bits.
+  twin->bonds.build_pairs();
+  EXPECT_TRUE(twin->bonds.lanes.groups.empty());
+  EXPECT_EQ(twin->bonds.tx.size(), twin->bonds.pairs());
+  for (int s = 0; s < 20; ++s) {
+    step(*world);
+    step(*twin);
+  }
+  EXPECT_EQ(std::memcmp(world->state.p.data(), twin->state.p.data(), sizeof(double) * 3 * world->moving()), 0);
 }
 
 TEST(BondLanes, EveryKernelAndCutGivesThePairPathsBits) {
