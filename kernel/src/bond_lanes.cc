@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
 #define SIXMAT_LANES_X86 1
 #endif
 
@@ -39,98 +38,55 @@ struct LaneArrays {
   double *bx, *by, *bz;
 };
 
-// The three kernels: the same operations in the same order on each lane.
+// The kernel, written once on vectors of the kLanes lanes (GCC's vector
+// extensions) and compiled for each instruction set below: one 512-bit
+// register with AVX-512, two halves with AVX2, four SSE2 pairs elsewhere. The
+// same operations in the same order on each lane, so the same bits:
 // v = p_j - p_i; r2 = v.x^2 + v.y^2 + v.z^2; f = 0 if r2 == 0 else 1 - L0^2 / r2;
 // the row's sum += v f, entry by entry in ascending j.
-void lanes_portable(const BondLanes& lanes, const BondLanes::Group& g, const LaneArrays& a) {
-  const std::uint32_t* start = lanes.local_start.data() + g.row_offset;
-  for (int l = 0; l < g.rows; ++l) {
-    double sx[kLanes] = {}, sy[kLanes] = {}, sz[kLanes] = {};
-    const double* xi = a.x + kLanes * l;
-    const double* yi = a.y + kLanes * l;
-    const double* zi = a.z + kLanes * l;
-    for (std::uint32_t k = start[l]; k < start[l + 1]; ++k) {
-      const std::size_t j = kLanes * static_cast<std::size_t>(lanes.local_col[k]);
-      const double* rest = lanes.rest.data() + kLanes * static_cast<std::size_t>(k);
-      for (int r = 0; r < kLanes; ++r) {
-        const double dx = a.x[j + r] - xi[r], dy = a.y[j + r] - yi[r], dz = a.z[j + r] - zi[r];
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        const double f = r2 == 0.0 ? 0.0 : 1.0 - rest[r] / r2;
-        sx[r] += dx * f;
-        sy[r] += dy * f;
-        sz[r] += dz * f;
-      }
-    }
-    for (int r = 0; r < kLanes; ++r) {
-      a.bx[kLanes * l + r] = sx[r];
-      a.by[kLanes * l + r] = sy[r];
-      a.bz[kLanes * l + r] = sz[r];
-    }
-  }
-}
+// Lanes at any double's alignment, read and written in place (no function
+// passes a vector by value: its ABI differs between the instruction sets).
+typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double)), aligned(alignof(double)), may_alias));
+#define SIXMAT_LANES_AT(p) (*reinterpret_cast<const Lanes*>(p))
+#define SIXMAT_LANES_TO(p) (*reinterpret_cast<Lanes*>(p))
 
-#ifdef SIXMAT_LANES_X86
-// Two halves of four lanes.
-__attribute__((target("avx2"))) void lanes_avx2(const BondLanes& lanes, const BondLanes::Group& g,
-                                                const LaneArrays& a) {
+__attribute__((always_inline)) inline void lanes_kernel(const BondLanes& lanes, const BondLanes::Group& g,
+                                                        const LaneArrays& a) {
   const std::uint32_t* start = lanes.local_start.data() + g.row_offset;
-  const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0);
-  for (int l = 0; l < g.rows; ++l) {
-    for (int h = 0; h < kLanes; h += 4) {
-      const std::size_t i = kLanes * static_cast<std::size_t>(l) + h;
-      const __m256d xi = _mm256_loadu_pd(a.x + i), yi = _mm256_loadu_pd(a.y + i), zi = _mm256_loadu_pd(a.z + i);
-      __m256d sx = zero, sy = zero, sz = zero;
-      for (std::uint32_t k = start[l]; k < start[l + 1]; ++k) {
-        const std::size_t j = kLanes * static_cast<std::size_t>(lanes.local_col[k]) + h;
-        const __m256d dx = _mm256_sub_pd(_mm256_loadu_pd(a.x + j), xi);
-        const __m256d dy = _mm256_sub_pd(_mm256_loadu_pd(a.y + j), yi);
-        const __m256d dz = _mm256_sub_pd(_mm256_loadu_pd(a.z + j), zi);
-        const __m256d r2 =
-            _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz));
-        const __m256d rest = _mm256_loadu_pd(lanes.rest.data() + kLanes * static_cast<std::size_t>(k) + h);
-        // andnot with the r2 == 0 mask: exactly +0.0 there, as the portable select.
-        const __m256d f =
-            _mm256_andnot_pd(_mm256_cmp_pd(r2, zero, _CMP_EQ_OQ), _mm256_sub_pd(one, _mm256_div_pd(rest, r2)));
-        sx = _mm256_add_pd(sx, _mm256_mul_pd(dx, f));
-        sy = _mm256_add_pd(sy, _mm256_mul_pd(dy, f));
-        sz = _mm256_add_pd(sz, _mm256_mul_pd(dz, f));
-      }
-      _mm256_storeu_pd(a.bx + i, sx);
-      _mm256_storeu_pd(a.by + i, sy);
-      _mm256_storeu_pd(a.bz + i, sz);
-    }
-  }
-}
-
-// All eight lanes in one register.
-__attribute__((target("avx512f"))) void lanes_avx512(const BondLanes& lanes, const BondLanes::Group& g,
-                                                     const LaneArrays& a) {
-  static_assert(kLanes == 8, "one 512-bit register holds the lanes");
-  const std::uint32_t* start = lanes.local_start.data() + g.row_offset;
-  const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+  const Lanes zero = {}, one = zero + 1.0;
   for (int l = 0; l < g.rows; ++l) {
     const std::size_t i = kLanes * static_cast<std::size_t>(l);
-    const __m512d xi = _mm512_loadu_pd(a.x + i), yi = _mm512_loadu_pd(a.y + i), zi = _mm512_loadu_pd(a.z + i);
-    __m512d sx = zero, sy = zero, sz = zero;
+    const Lanes xi = SIXMAT_LANES_AT(a.x + i), yi = SIXMAT_LANES_AT(a.y + i), zi = SIXMAT_LANES_AT(a.z + i);
+    Lanes sx = zero, sy = zero, sz = zero;
     for (std::uint32_t k = start[l]; k < start[l + 1]; ++k) {
       const std::size_t j = kLanes * static_cast<std::size_t>(lanes.local_col[k]);
-      const __m512d dx = _mm512_sub_pd(_mm512_loadu_pd(a.x + j), xi);
-      const __m512d dy = _mm512_sub_pd(_mm512_loadu_pd(a.y + j), yi);
-      const __m512d dz = _mm512_sub_pd(_mm512_loadu_pd(a.z + j), zi);
-      const __m512d r2 =
-          _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
-      const __m512d rest = _mm512_loadu_pd(lanes.rest.data() + kLanes * static_cast<std::size_t>(k));
-      // Zeroed where r2 == 0 (NEQ_UQ keeps a NaN r2's lane, as the portable select).
-      const __mmask8 nonzero = _mm512_cmp_pd_mask(r2, zero, _CMP_NEQ_UQ);
-      const __m512d f = _mm512_maskz_sub_pd(nonzero, one, _mm512_div_pd(rest, r2));
-      sx = _mm512_add_pd(sx, _mm512_mul_pd(dx, f));
-      sy = _mm512_add_pd(sy, _mm512_mul_pd(dy, f));
-      sz = _mm512_add_pd(sz, _mm512_mul_pd(dz, f));
+      const Lanes dx = SIXMAT_LANES_AT(a.x + j) - xi, dy = SIXMAT_LANES_AT(a.y + j) - yi,
+                  dz = SIXMAT_LANES_AT(a.z + j) - zi;
+      const Lanes r2 = dx * dx + dy * dy + dz * dz;
+      const Lanes q = SIXMAT_LANES_AT(lanes.rest.data() + kLanes * static_cast<std::size_t>(k)) / r2;
+      // Divided in every lane (the select discards a coincident pair's 0/0).
+      const Lanes f = r2 == zero ? zero : one - q;
+      sx += dx * f;
+      sy += dy * f;
+      sz += dz * f;
     }
-    _mm512_storeu_pd(a.bx + i, sx);
-    _mm512_storeu_pd(a.by + i, sy);
-    _mm512_storeu_pd(a.bz + i, sz);
+    SIXMAT_LANES_TO(a.bx + i) = sx;
+    SIXMAT_LANES_TO(a.by + i) = sy;
+    SIXMAT_LANES_TO(a.bz + i) = sz;
   }
+}
+
+void lanes_portable(const BondLanes& lanes, const BondLanes::Group& g, const LaneArrays& a) {
+  lanes_kernel(lanes, g, a);
+}
+#ifdef SIXMAT_LANES_X86
+__attribute__((target("avx2"))) void lanes_avx2(const BondLanes& lanes, const BondLanes::Group& g,
+                                                const LaneArrays& a) {
+  lanes_kernel(lanes, g, a);
+}
+__attribute__((target("avx512f"))) void lanes_avx512(const BondLanes& lanes, const BondLanes::Group& g,
+                                                     const LaneArrays& a) {
+  lanes_kernel(lanes, g, a);
 }
 #endif
 

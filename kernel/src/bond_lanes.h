@@ -45,7 +45,8 @@ struct BondLanes {
   std::size_t bytes() const;
 };
 
-/// The instruction sets a group can run on; every one gives the same bits.
+/// The instruction sets the group kernel is compiled for; every one gives
+/// the same bits.
 enum class LaneKernel { Portable, Avx2, Avx512 };
 /// The fastest this CPU runs.
 LaneKernel best_lane_kernel();
