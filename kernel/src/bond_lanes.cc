@@ -44,6 +44,7 @@ struct LaneArrays {
 // same operations in the same order on each lane, so the same bits:
 // v = p_j - p_i; r2 = v.x^2 + v.y^2 + v.z^2; f = 0 if r2 == 0 else 1 - L0^2 / r2;
 // the row's sum += v f, entry by entry in ascending j.
+//
 // Lanes at any double's alignment, read and written in place (no function
 // passes a vector by value: its ABI differs between the instruction sets).
 typedef double Lanes __attribute__((vector_size(kLanes * sizeof(double)), aligned(alignof(double)), may_alias));
