@@ -30,7 +30,8 @@ struct BondRows {
   std::vector<double> entry_sign;            // (entries) +1 or -1: the entry takes sign * term
   std::vector<std::uint8_t> row_simple;      // (moving) 1: mirrors first, then own pairs in order
 
-  // Copies of one shape in SIMD lanes (bond_lanes.h), for the fused step.
+  // Copies of one shape, or an entity's own rows, in SIMD lanes
+  // (bond_lanes.h), for the fused step.
   BondLanes lanes;
 
   // Scratch of the pair path (the three functions at the end): positions as
@@ -60,9 +61,9 @@ void gather_bond_positions(const BondRows& bonds, const State& state, int begin,
 /// into tx, ty, tz (zero for a coincident pair).
 void compute_bond_terms(const BondRows& bonds, int begin, int end);
 
-/// B for the rows of entities [e0, e1): entities in lane groups through
-/// them, the others by the pair path (the three functions above), with the
-/// same bits.
+/// B for the rows of entities [e0, e1): entities in lane groups or row
+/// blocks through them, the others by the pair path (the three functions
+/// above), with the same bits.
 void compute_entity_bonds(const BondRows& bonds, const State& state, const BlockLayout& layout, int e0, int e1,
                           Eigen::Matrix3Xd& bond, LaneKernel kernel = best_lane_kernel());
 

@@ -1,7 +1,7 @@
-// B of copies side by side in SIMD lanes (bond_lanes.h): which entities are
-// grouped, and that every kernel gives the bits of the pair path and of the
-// literal sum of model.md section 1, for any cut of the entities (the fused
-// step's pieces may start or end inside a group).
+// B in SIMD lanes (bond_lanes.h): which entities are grouped as copies or
+// put their rows into row blocks, and that every kernel gives the bits of
+// the pair path and of the literal sum of model.md section 1, for any cut of
+// the entities (the fused step's pieces may start or end inside a group).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -15,19 +15,30 @@
 namespace sixmat::testing {
 namespace {
 
-// An asymmetric b (one of a few patterns) over n particles in a loose
-// cluster drawn from seed (row i = what acts on i).
-std::shared_ptr<MatrixEntity> lopsided(int n, int pattern, unsigned seed) {
+// b_ij = bonded(i, j) over n particles in a loose cluster drawn from seed
+// (row i = what acts on i).
+template <class Rule>
+std::shared_ptr<MatrixEntity> matrix_entity(int n, unsigned seed, Rule bonded) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.5, 1.5);
   Eigen::Matrix3Xd p0(3, n);
   for (int i = 0; i < n; ++i) p0.col(i) = Eigen::Vector3d(u(rng), u(rng) + 6.0, u(rng));
   std::vector<std::vector<char>> b(n, std::vector<char>(n, 0)), c(n, std::vector<char>(n, 0));
   for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) b[i][j] = i != j && (i * 7 + j * 3 + pattern) % 4 != 0;
+    for (int j = 0; j < n; ++j) b[i][j] = bonded(i, j);
   }
   return std::make_shared<MatrixEntity>(p0, b, c, Eigen::Matrix3Xd::Zero(3, n), Eigen::VectorXd::Constant(n, 0.9),
                                         false, false);
+}
+
+// An asymmetric b, one of a few patterns, with most pairs bonded.
+std::shared_ptr<MatrixEntity> lopsided(int n, int pattern, unsigned seed) {
+  return matrix_entity(n, seed, [&](int i, int j) { return i != j && (i * 7 + j * 3 + pattern) % 4 != 0; });
+}
+
+// One partner per row, scattered: a row block would keep one lane in eight busy.
+std::shared_ptr<MatrixEntity> scattered(int n, unsigned seed) {
+  return matrix_entity(n, seed, [&](int i, int j) { return j == (5 * i + 3) % n && j != i; });
 }
 
 // Entities, in layout order:
@@ -35,7 +46,9 @@ std::shared_ptr<MatrixEntity> lopsided(int n, int pattern, unsigned seed) {
 //   4-13 chains of 40 (groups of 8 and 2)   14 lopsided, pattern 1 (alone)
 //   15-16 lopsided, pattern 2, different clusters (a group of 2: the same b,
 //         other rest lengths)              17 a chain of 40 with a longer reach (alone)
-// with the positions stirred, and one bonded pair of entity 5 made coincident.
+//   18 scattered, 24 particles (alone, and left to the pair path)
+// with the positions stirred, and one bonded pair each of entities 5 and 3
+// (in a group and in row blocks) made coincident.
 std::unique_ptr<World> mixed_world() {
   WorldBuilder builder;
   int e = 0;
@@ -45,18 +58,19 @@ std::unique_ptr<World> mixed_world() {
     builder.add_entity("chain" + std::to_string(e++), "test",
                        std::make_shared<ChainEntity>(n, 0.3, reach, Eigen::Vector3d::Zero()), placement);
   };
-  auto matrix = [&](int pattern, unsigned seed) {
+  auto matrix = [&](std::shared_ptr<MatrixEntity> entity) {
     Placement placement;
     placement.position = Eigen::Vector3d(7.0 * e, 0.0, 0.0);
-    builder.add_entity("matrix" + std::to_string(e++), "test", lopsided(12, pattern, seed), placement);
+    builder.add_entity("matrix" + std::to_string(e++), "test", std::move(entity), placement);
   };
   for (int k = 0; k < 3; ++k) chain(40, 2.5);
   chain(30, 2.5);
   for (int k = 0; k < 10; ++k) chain(40, 2.5);
-  matrix(1, 1);
-  matrix(2, 2);
-  matrix(2, 3);
+  matrix(lopsided(12, 1, 1));
+  matrix(lopsided(12, 2, 2));
+  matrix(lopsided(12, 2, 3));
   chain(40, 3.1);
+  matrix(scattered(24, 4));
   auto world = builder.build(WorldSettings{});
   std::mt19937 rng(7);
   std::normal_distribution<double> jitter(0.0, 0.05);
@@ -64,8 +78,10 @@ std::unique_ptr<World> mixed_world() {
   for (int i = 0; i < st.moving; ++i) {
     for (int a = 0; a < 3; ++a) st.p(a, i) += jitter(rng);
   }
-  const int i5 = world->layout.entities[5].block.first + 10;
-  st.p.col(i5 + 1) = st.p.col(i5);  // bonded (0.3 apart at rest), now coincident
+  for (const int e : {5, 3}) {
+    const int i = world->layout.entities[e].block.first + 10;
+    st.p.col(i + 1) = st.p.col(i);  // bonded (0.3 apart at rest), now coincident
+  }
   return world;
 }
 
@@ -94,7 +110,7 @@ std::vector<LaneKernel> kernels_here() {
 TEST(BondLanes, GroupsRunsOfAlikeEntitiesUpToEightLanes) {
   const auto world = mixed_world();
   const BondLanes& lanes = world->bonds.lanes;
-  const std::vector<int> expected_group = {0, 0, 0, -1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, -1, 3, 3, -1};
+  const std::vector<int> expected_group = {0, 0, 0, -1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, -1, 3, 3, -1, -1};
   EXPECT_EQ(lanes.group_of, expected_group);
   ASSERT_EQ(lanes.groups.size(), 4u);
   EXPECT_EQ(lanes.groups[0].lanes, 3);
@@ -102,8 +118,51 @@ TEST(BondLanes, GroupsRunsOfAlikeEntitiesUpToEightLanes) {
   EXPECT_EQ(lanes.groups[2].first_entity, 12);
   EXPECT_EQ(lanes.groups[2].lanes, 2);
   EXPECT_EQ(lanes.groups[3].rows, 12);
-  // Entities outside the groups take the pair path: its scratch is there.
+  // The entities alone: row blocks where their rows share partners.
+  for (const int e : {3, 14, 17}) EXPECT_TRUE(lanes.has_row_blocks(e)) << "entity " << e;
+  for (const int e : {0, 4, 15, 18}) EXPECT_FALSE(lanes.has_row_blocks(e)) << "entity " << e;
+  EXPECT_FALSE(lanes.covers_every_entity());
+  // Entity 18 takes the pair path: its scratch is there.
   EXPECT_EQ(static_cast<int>(world->bonds.tx.size()), static_cast<int>(world->bonds.pairs()));
+}
+
+TEST(BondLanes, RowBlocksHoldEachRowsPartnersInItsLane) {
+  const auto world = mixed_world();
+  const BondLanes& lanes = world->bonds.lanes;
+  const BondRows& bonds = world->bonds;
+  for (const int e : {3, 14, 17}) {
+    const Block block = world->layout.entities[e].block;
+    int rows = 0;
+    for (std::uint32_t b = lanes.entity_blocks[e]; b < lanes.entity_blocks[e + 1]; ++b) {
+      const BondLanes::RowBlock& rb = lanes.row_blocks[b];
+      EXPECT_EQ(rb.first_row, block.first + rows);
+      rows += rb.rows;
+      for (int r = 0; r < BondLanes::kLanes; ++r) {
+        // Lane r's bonded partners, read back from the block, are its row of b.
+        std::vector<std::uint32_t> partners;
+        std::vector<double> rest;
+        for (std::uint32_t k = rb.col_begin; k < rb.col_end; ++k) {
+          if (k > rb.col_begin) EXPECT_LT(lanes.block_col[k - 1], lanes.block_col[k]);
+          const double l0 = lanes.block_rest[BondLanes::kLanes * k + r];
+          if (l0 < 0.0) continue;
+          partners.push_back(lanes.block_col[k] + block.first);
+          rest.push_back(l0);
+        }
+        if (r >= rb.rows) {
+          EXPECT_TRUE(partners.empty()) << "entity " << e << ", a lane past its rows";
+          continue;
+        }
+        const int i = rb.first_row + r;
+        const std::vector<std::uint32_t> row(bonds.col.begin() + bonds.row_start[i],
+                                             bonds.col.begin() + bonds.row_start[i + 1]);
+        const std::vector<double> row_rest(bonds.rest_sq.begin() + bonds.row_start[i],
+                                           bonds.rest_sq.begin() + bonds.row_start[i + 1]);
+        EXPECT_EQ(partners, row) << world->layout.describe(i);
+        EXPECT_EQ(rest, row_rest) << world->layout.describe(i);
+      }
+    }
+    EXPECT_EQ(rows, block.count) << "entity " << e;
+  }
 }
 
 TEST(BondLanes, ACrowdOfCopiesNeedsNoPairScratch) {
