@@ -142,7 +142,9 @@ TEST(BondLanes, RowBlocksHoldEachRowsPartnersInItsLane) {
         std::vector<std::uint32_t> partners;
         std::vector<double> rest;
         for (std::uint32_t k = rb.col_begin; k < rb.col_end; ++k) {
-          if (k > rb.col_begin) EXPECT_LT(lanes.block_col[k - 1], lanes.block_col[k]);
+          if (k > rb.col_begin) {
+            EXPECT_LT(lanes.block_col[k - 1], lanes.block_col[k]);
+          }
           const double l0 = lanes.block_rest[BondLanes::kLanes * k + r];
           if (l0 < 0.0) continue;
           partners.push_back(lanes.block_col[k] + block.first);
