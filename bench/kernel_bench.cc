@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "dense_reference.h"
+#include "memory_report.h"
 #include "scenes.h"
 #include "step.h"
 #include "summary_reporter.h"
@@ -130,7 +131,7 @@ void kernel_counters(benchmark::State& bs, const Scene& sc, std::int64_t list_re
   bs.counters["pairs"] = static_cast<double>(pairs_per_step(w));
   bs.counters["on_terrain"] = tc.particles_touching;
   bs.counters["overlaps"] = static_cast<double>(tc.overlaps);
-  bs.counters["B_per_static"] = static_cast<double>(w.bytes_per_static_particle());
+  bs.counters["B_per_static"] = sixmat::memory_report(w).per_static;
   bs.counters["list_rebuilds"] = static_cast<double>(list_rebuilds);
   bs.counters["build_s"] = sc.build_seconds;
   bs.counters["diverged"] = diverged;
@@ -201,7 +202,7 @@ void bm_terrain_build(benchmark::State& bs, int terrain) {
     grid.build(w->state.p.data(), w->moving(), w->size() - w->moving());
     grid_seconds += seconds_since(t0);
     benchmark::DoNotOptimize(grid.cells());
-    bytes = static_cast<double>(w->bytes_per_static_particle());
+    bytes = sixmat::memory_report(*w).per_static;
     w.reset();  // freeing 100 MB is not part of building
     bs.ResumeTiming();
   }

@@ -20,11 +20,17 @@
 // measured pinned to each core (crowd_X/threads:1/cpu:K, one world each),
 // and the two-thread rate is compared with the mean of those: the rate one
 // thread gets on a core chosen at random, measured in the same minutes.
+// Within a run the host still drifts between repetitions, so crowd_X/paired
+// also measures in rounds: one block of steps on a one-thread world pinned
+// to each core and one on a two-thread world, back to back (the order
+// rotating), giving a ratio per round of the two-thread rate to the mean of
+// the cores'; each repetition reports the median of its rounds.
 //
 // Flags: Google Benchmark's, and --scale_quick (crowd_100 only: a smoke run).
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -118,11 +124,12 @@ class PinnedTo {
   bool pinned_ = false;
 };
 
-// cpu < 0: not pinned. Each (scene, threads, cpu) has its own world.
-Crowd& cached_crowd(const CrowdSpec& spec, int threads, int cpu) {
+// cpu < 0: not pinned. Each (scene, threads, cpu, use) has its own world
+// (use: which benchmark steps it, so that each keeps its worlds in step).
+Crowd& cached_crowd(const CrowdSpec& spec, int threads, int cpu, const char* use = "") {
   static std::map<std::string, std::unique_ptr<Crowd>> cache;
   std::unique_ptr<Crowd>& c =
-      cache[std::string(spec.name) + "/" + std::to_string(threads) + "/" + std::to_string(cpu)];
+      cache[std::string(spec.name) + "/" + std::to_string(threads) + "/" + std::to_string(cpu) + "/" + use];
   if (c) return *c;
   c = std::make_unique<Crowd>();
   c->registry = std::make_unique<sixmat::PluginRegistry>(sixmat::PluginRegistry::default_search_path({}));
@@ -165,6 +172,50 @@ void bm_crowd(benchmark::State& bs, const CrowdSpec* spec, int threads, int cpu)
   bs.counters["bytes_per_static"] = mem.per_static;
   bs.counters["read_s"] = c->read_seconds;
   bs.counters["build_s"] = c->build_seconds;
+}
+
+constexpr int kPairedRounds = 5;
+
+// Rounds of one block of steps (a quarter of the spec's) per one-thread world
+// pinned to each core and per two-thread world; all worlds take the same
+// steps. Counters: the median over the rounds of the two-thread rate over
+// the mean of the cores' rates, and of each rate.
+void bm_paired(benchmark::State& bs, const CrowdSpec* spec, std::vector<int> cpus) {
+  std::vector<World*> worlds;  // one per core, then the two-thread world
+  try {
+    for (const int cpu : cpus) worlds.push_back(cached_crowd(*spec, 1, cpu, "paired").world.get());
+    worlds.push_back(cached_crowd(*spec, 2, -1, "paired").world.get());
+  } catch (const std::exception& e) {
+    bs.SkipWithError(e.what());
+    return;
+  }
+  const int block = std::max(1, spec->steps / 4), configs = static_cast<int>(worlds.size());
+  const double moving = worlds.back()->moving();
+  std::vector<double> ratios, one_rates, two_rates;
+  for (auto _ : bs) {
+    for (int round = 0; round < kPairedRounds; ++round) {
+      std::vector<double> rate(configs);
+      for (int k = 0; k < configs; ++k) {
+        const int c = (round + k) % configs;
+        const PinnedTo pin(c < configs - 1 ? cpus[c] : -1);
+        if (c < configs - 1 && !pin.ok()) {
+          bs.SkipWithError("could not pin to the CPU");
+          return;
+        }
+        const auto t0 = Clock::now();
+        for (int s = 0; s < block; ++s) sixmat::step(*worlds[c]);
+        rate[c] = moving * block / seconds_since(t0);
+      }
+      double mean = 0.0;
+      for (int c = 0; c + 1 < configs; ++c) mean += rate[c] / (configs - 1);
+      ratios.push_back(rate.back() / mean);
+      one_rates.push_back(mean);
+      two_rates.push_back(rate.back());
+    }
+  }
+  bs.counters["ratio_to_mean"] = sixmat::bench::median(ratios);
+  bs.counters["mean_one_thread"] = sixmat::bench::median(one_rates);
+  bs.counters["two_threads"] = sixmat::bench::median(two_rates);
 }
 
 std::string bench_name(const CrowdSpec& s, int threads, int cpu = -1) {
@@ -241,6 +292,17 @@ void print_summary(const SummaryReporter& rep) {
                   fixed(r2 / mean, 2).c_str(), kSpeedupTarget,
                   met(std::isfinite(r2 / mean), r2 / mean >= kSpeedupTarget));
     }
+    std::printf("\n| world (paired rounds: %d a repetition, medians) | mean of the cores | 2 threads | 2 / mean | "
+                "target | met? |\n|---|---:|---:|---:|---|---|\n",
+                kPairedRounds);
+    for (const CrowdSpec& s : kCrowds) {
+      const std::string name = std::string(s.name) + "/paired";
+      const double ratio = rep.median(name, "ratio_to_mean");
+      std::printf("| %s | %s | %s | %s | >= %.1fx | %s |\n", s.name,
+                  fixed(rep.median(name, "mean_one_thread") / 1e6, 2).c_str(),
+                  fixed(rep.median(name, "two_threads") / 1e6, 2).c_str(), fixed(ratio, 2).c_str(), kSpeedupTarget,
+                  met(std::isfinite(ratio), ratio >= kSpeedupTarget));
+    }
   }
   std::printf("\n| world | bytes per moving particle | bytes per static particle | read (s) | build (s) |\n");
   std::printf("|---|---:|---:|---:|---:|\n");
@@ -276,6 +338,12 @@ int main(int argc, char** argv) {
       for (const int cpu : cpus) add(1, cpu);
     }
     add(2, -1);
+    if (cpus.size() >= 2) {
+      benchmark::RegisterBenchmark((std::string(s.name) + "/paired").c_str(), bm_paired, &s, cpus)
+          ->Iterations(1)
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+    }
   }
   try {
     measure_load_times();

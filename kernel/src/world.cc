@@ -15,13 +15,6 @@ const RowParts& World::row_parts() {
   return row_parts_;
 }
 
-std::size_t World::bytes_per_static_particle() const {
-  const std::size_t statics = static_cast<std::size_t>(size() - moving());
-  if (statics == 0) return 0;
-  // Static columns of p, v, m, p0 and d, plus the grid's share.
-  return 4 * 3 * sizeof(double) + sizeof(double) + grid.bytes() / statics;
-}
-
 void WorldBuilder::add_entity(std::string name, std::string plugin, std::shared_ptr<Entity> entity,
                               Placement placement) {
   EntitySlot slot;

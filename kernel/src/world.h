@@ -67,8 +67,6 @@ class World {
   void set_threads(int threads);
   int moving() const { return state.moving; }
   int size() const { return state.size(); }
-  /// Memory held, split by what it serves.
-  std::size_t bytes_per_static_particle() const;
 
  private:
   std::unique_ptr<ThreadPool> pool_;
