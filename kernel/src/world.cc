@@ -1,13 +1,20 @@
 #include "world.h"
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 #include <limits>
 
 namespace sixmat {
 
 void World::set_threads(int threads) {
   settings.threads = threads;
-  pool_ = std::make_unique<ThreadPool>(threads);
+  pool_ = std::make_unique<ThreadPool>(threads > 0 ? threads : auto_threads());
+}
+
+int World::auto_threads() const {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  return std::clamp(moving() / kRowsPerAutoThread, 1, cores);
 }
 
 const RowParts& World::row_parts() {
@@ -143,6 +150,7 @@ std::unique_ptr<World> WorldBuilder::build(const WorldSettings& settings) const 
   }
   world->grid.build(st.p.data(), layout.moving, layout.total - layout.moving);
   world->contacts.init(st, settings.skin);
+  world->set_threads(settings.threads);
   return world;
 }
 

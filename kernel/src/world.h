@@ -22,7 +22,7 @@ namespace sixmat {
 
 struct WorldSettings {
   double time_step = 0.01;      // t of the model
-  int threads = 1;              // 0 = every core
+  int threads = 1;              // 0 = automatic (World::auto_threads)
   double skin = 0.5;            // Verlet skin of the contact candidate lists
   bool collide_entities = true; // collisions between particles of different entities
   Method method = Method::Paper; // integration method (method.h, integrator.h)
@@ -51,7 +51,9 @@ class World {
   std::int64_t step_count = 0;  // steps taken
   std::shared_ptr<MethodScratch> method_scratch;  // made on first use by integrator.cc
 
-  explicit World(const WorldSettings& s) : settings(s), pool_(std::make_unique<ThreadPool>(s.threads)) {}
+  /// The pool starts with one thread; WorldBuilder::build sets the count
+  /// from settings.threads once the moving particles are known.
+  explicit World(const WorldSettings& s) : settings(s), pool_(std::make_unique<ThreadPool>(1)) {}
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
@@ -63,8 +65,16 @@ class World {
   void rebalance_row_parts(const std::vector<double>& part_seconds) {
     row_parts_.rebalance(layout, part_seconds);
   }
-  /// Changes the number of threads (results do not depend on it).
+  /// Changes the number of threads (results do not depend on it); 0 (or
+  /// less) chooses it: auto_threads().
   void set_threads(int threads);
+  /// Every core, but at most one thread per kRowsPerAutoThread moving
+  /// particles: a step of a small world is too short for the threads' hand-
+  /// overs to pay. Measured on 2 cores with rows of Inchworms: 496 moving
+  /// particles ran 6 - 12% slower on 2 threads than on one, 992 ran 20 - 31%
+  /// faster; one Inchworm (62) ran at 0.44x.
+  int auto_threads() const;
+  static constexpr int kRowsPerAutoThread = 384;
   int moving() const { return state.moving; }
   int size() const { return state.size(); }
 

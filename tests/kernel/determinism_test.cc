@@ -7,7 +7,9 @@
 // between entities) and falling onto a flat road (contacts with terrain).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
+#include <thread>
 
 #include "scenes.h"
 #include "step.h"
@@ -79,6 +81,33 @@ TEST(Determinism, StateHashIndependentOfThreadsAndRuns) {
   switched->set_threads(3);
   run(*switched, kSteps - kSteps / 2 - kSteps / 4);
   EXPECT_EQ(state_hash(*switched), one) << "threads switched mid-run";
+}
+
+// threads = 0: every core, at most one thread per World::kRowsPerAutoThread
+// moving particles (the results are the same for any count, above).
+TEST(Determinism, AutomaticThreadCountFollowsTheMovingParticles) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  auto chains = [](int count) {
+    WorldBuilder builder;
+    for (int e = 0; e < count; ++e) {
+      Placement placement;
+      placement.position = Eigen::Vector3d(3.0 * e, 4.0, 0.0);
+      builder.add_entity("chain" + std::to_string(e), "test",
+                         std::make_shared<ChainEntity>(62, 0.3, 2.5, Eigen::Vector3d::Zero()), placement);
+    }
+    WorldSettings settings;
+    settings.threads = 0;
+    return builder.build(settings);
+  };
+  auto one = chains(1), few = chains(6), many = chains(70);
+  EXPECT_EQ(one->pool().size(), 1) << "62 moving particles";
+  EXPECT_EQ(few->pool().size(), 1) << "372 moving particles";
+  EXPECT_EQ(many->pool().size(), std::min(cores, 4340 / World::kRowsPerAutoThread)) << "4340 moving particles";
+  // An explicit count is kept, and 0 chooses again.
+  many->set_threads(3);
+  EXPECT_EQ(many->pool().size(), 3);
+  many->set_threads(0);
+  EXPECT_EQ(many->pool().size(), std::min(cores, 4340 / World::kRowsPerAutoThread));
 }
 
 
