@@ -56,6 +56,7 @@ target_compile_features(sixmat_plugin_api INTERFACE cxx_std_20)
 set_target_properties(sixmat_plugin_api PROPERTIES EXPORT_NAME plugin_api)
 
 # The floors, bottom up (docs/architecture.md).
+add_subdirectory(support)
 add_subdirectory(kernel)
 add_subdirectory(scene)
 add_subdirectory(io)

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "sixmat/error_list.h"
+#include "error_list.h"
 
 namespace sixmat {
 

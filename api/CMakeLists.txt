@@ -7,11 +7,6 @@ add_library(sixmat::sixmat ALIAS sixmat_api)
 set_target_properties(sixmat_api PROPERTIES OUTPUT_NAME sixmat EXPORT_NAME sixmat
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
-# Whole archives: the public file utilities (sixmat/output_folder.h,
-# run_lock.h, checkpoint_bytes.h, bounded_read.h) live in io and scene, and
-# an application may use them without the API calling them itself.
 target_link_libraries(sixmat_api PUBLIC sixmat_plugin_api PRIVATE sixmat_io sixmat_analysis)
-target_link_options(sixmat_api PRIVATE
-  "LINKER:--whole-archive,$<TARGET_FILE:sixmat_io>,$<TARGET_FILE:sixmat_scene>,--no-whole-archive")
 target_compile_definitions(sixmat_api PRIVATE SIXMAT_VERSION="${PROJECT_VERSION}")
 install(TARGETS sixmat_api EXPORT sixmatTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

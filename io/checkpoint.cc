@@ -4,7 +4,7 @@
 #include <iterator>
 #include <map>
 
-#include "sixmat/bounded_read.h"
+#include "bounded_read.h"
 #include "plugin_checks.h"
 #include "sixmat/entity_factory.h"
 

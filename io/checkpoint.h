@@ -17,7 +17,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sixmat/checkpoint_bytes.h"
+#include "checkpoint_bytes.h"
 #include "world/world.h"
 #include "world_loader.h"
 

@@ -38,7 +38,7 @@ file(GLOB SIXMAT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 # NO_EXTRAS: without pybind11's LTO the link takes seconds, not minutes, on
 # small machines, and the LTO wrapper's notes cannot fail a -Werror build.
 pybind11_add_module(sixmat_python MODULE NO_EXTRAS ${SIXMAT_PYTHON_SOURCES})
-target_link_libraries(sixmat_python PRIVATE sixmat::sixmat)
+target_link_libraries(sixmat_python PRIVATE sixmat::sixmat sixmat_support)
 # The module finds libsixmat beside itself: in the build tree and in the prefix.
 file(RELATIVE_PATH SIXMAT_PYTHON_TO_LIB
   ${CMAKE_INSTALL_PREFIX}/${SIXMAT_PYTHON_INSTALL_DIR}/sixmat ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})

@@ -5,8 +5,8 @@
 #include <memory>
 #include <sstream>
 
-#include "sixmat/error_list.h"
-#include "sixmat/toml_string.h"
+#include "error_list.h"
+#include "toml_string.h"
 #include "toml_values.h"
 
 namespace sixmat {

@@ -25,7 +25,7 @@ using Overrides = std::vector<std::pair<std::string, std::string>>;
 void apply_overrides(toml::table& root, const Overrides& overrides);
 
 /// How messages name an override: "--set KEY=VALUE" (long parts cut;
-/// sixmat/error_list.h's kOverridePrefix).
+/// support/error_list.h's kOverridePrefix).
 std::string override_source(const std::string& key, const std::string& value);
 
 /// "KEY=VALUE" split at the first '='; throws InputError without one.

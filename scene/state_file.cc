@@ -6,7 +6,7 @@
 #include <fstream>
 #include <set>
 
-#include "sixmat/error_list.h"
+#include "error_list.h"
 #include "toml_values.h"
 
 namespace sixmat {

@@ -8,7 +8,7 @@
 #include <toml++/toml.h>
 #include <vector>
 
-#include "sixmat/error_list.h"
+#include "error_list.h"
 #include "sixmat/params.h"
 
 namespace sixmat {

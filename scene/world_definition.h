@@ -9,7 +9,7 @@
 
 #include "core/blocks.h"
 #include "core/settings.h"
-#include "sixmat/error_list.h"
+#include "error_list.h"
 #include "plugin_library.h"
 #include "sixmat/world_outputs.h"
 #include "world_limits.h"

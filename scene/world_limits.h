@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "sixmat/error_list.h"
+#include "error_list.h"
 #include "sixmat/world_limits.h"
 
 namespace sixmat {

@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-#include "sixmat/bounded_read.h"
+#include "bounded_read.h"
 #include "entity_tables.h"
 #include "initial_tables.h"
 #include "part_names.h"

@@ -4,7 +4,7 @@
 file(GLOB SIXMAT_SWEEP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(sixmat_sweep STATIC ${SIXMAT_SWEEP_SOURCES})
 target_include_directories(sixmat_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sixmat_sweep PUBLIC sixmat::sixmat PRIVATE tomlplusplus::tomlplusplus Threads::Threads)
+target_link_libraries(sixmat_sweep PUBLIC sixmat::sixmat sixmat_support PRIVATE tomlplusplus::tomlplusplus Threads::Threads)
 # OpenMPI where it is installed (Debian: openmpi-bin, libopenmpi-dev); without
 # it a sweep runs in one process and refuses to run under mpirun.
 option(SIXMAT_WITH_MPI "Sweeps across the ranks of an MPI job, where MPI is found" ON)

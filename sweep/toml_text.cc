@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "sixmat/toml_string.h"
+#include "toml_string.h"
 
 namespace sixmat::sweep {
 

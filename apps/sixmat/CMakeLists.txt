@@ -1,8 +1,8 @@
 file(GLOB SIXMAT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(sixmat ${SIXMAT_APP_SOURCES})
-# The public API alone (libsixmat and its headers): the engine's own headers
-# are not on this target's include path.
-target_link_libraries(sixmat PRIVATE sixmat::sixmat sixmat_viz sixmat_conform sixmat_template)
+# The public API (libsixmat and its headers) and the file floor (support/):
+# the engine's own headers are not on this target's include path.
+target_link_libraries(sixmat PRIVATE sixmat::sixmat sixmat_support sixmat_viz sixmat_conform sixmat_template)
 # `sixmat sweep` (sweep_*.cc) goes through the public API: libsixmat.
 if(TARGET sixmat_sweep)
   target_link_libraries(sixmat PRIVATE sixmat_sweep)

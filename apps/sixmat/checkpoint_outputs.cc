@@ -4,7 +4,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "sixmat/checkpoint_bytes.h"
+#include "checkpoint_bytes.h"
 #include "sixmat/world_limits.h"
 
 namespace sixmat::cli {

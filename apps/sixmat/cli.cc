@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "sixmat/checkpoint_bytes.h"
+#include "checkpoint_bytes.h"
 
 namespace sixmat::cli {
 
@@ -133,7 +133,7 @@ fs::path output_path(const fs::path& out_dir, const std::string& requested, bool
 }
 
 void write_file_atomically(const fs::path& file, const std::string& text) {
-  // Temporary file, fsync, rename, fsync of the folder (sixmat/checkpoint_bytes.h).
+  // Temporary file, fsync, rename, fsync of the folder (support/checkpoint_bytes.h).
   write_file_durably(file, text);
 }
 

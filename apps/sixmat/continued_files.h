@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "sixmat/checkpoint_bytes.h"
+#include "checkpoint_bytes.h"
 #include "checkpoint_outputs.h"
-#include "sixmat/output_folder.h"
+#include "output_folder.h"
 
 namespace sixmat::cli {
 

@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <string>
 
-#include "sixmat/output_folder.h"
-#include "sixmat/error_list.h"
+#include "output_folder.h"
+#include "error_list.h"
 #include "sixmat/world_outputs.h"
 
 namespace sixmat::cli {

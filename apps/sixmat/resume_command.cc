@@ -7,8 +7,8 @@
 #include "output_checks.h"
 #include "run_summary.h"
 #include "run_world.h"
-#include "sixmat/bounded_read.h"
-#include "sixmat/checkpoint_bytes.h"
+#include "bounded_read.h"
+#include "checkpoint_bytes.h"
 #include "sixmat/checkpoint_file.h"
 #include "world_session.h"
 

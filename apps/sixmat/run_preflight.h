@@ -9,10 +9,10 @@
 #include <memory>
 
 #include "continued_files.h"
-#include "sixmat/run_lock.h"
+#include "run_lock.h"
 #include "run_plan.h"
 #include "world_session.h"
-#include "sixmat/output_folder.h"
+#include "output_folder.h"
 
 namespace sixmat::cli {
 

@@ -17,7 +17,7 @@
 #include "run_outputs.h"
 #include "run_preflight.h"
 #include "run_summary.h"
-#include "sixmat/checkpoint_bytes.h"
+#include "checkpoint_bytes.h"
 #include "sixmat/trajectory_writer.h"
 #include "viewer_adapter.h"
 #include "world_session.h"

@@ -14,7 +14,7 @@ namespace sixmat {
 
 class SIXMAT_API CheckpointFile {
  public:
-  /// Throws CheckpointError (sixmat/checkpoint_bytes.h) naming the file for
+  /// Throws CheckpointError (sixmat/errors.h) naming the file for
   /// one that is not a checkpoint of this format, is truncated or damaged.
   static CheckpointFile read(const std::filesystem::path& file);
 

@@ -49,4 +49,11 @@ class SIXMAT_API SimulationError : public std::runtime_error {
   int particle_ = -1;
 };
 
+/// A checkpoint that cannot be used (not one, truncated, damaged, another
+/// world's or plugins'); the message names the file and says why (exit 2).
+class SIXMAT_API CheckpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace sixmat

@@ -34,7 +34,7 @@ class SIXMAT_API TrajectoryWriter {
   TrajectoryWriter(const std::filesystem::path& file, bool terrain_every_frame,
                    int frames_written = 0);
   /// The same over a descriptor already open for writing (a run opens its
-  /// outputs without following links: sixmat/output_folder.h); `file` names it in
+  /// outputs without following links); `file` names it in
   /// messages. Takes ownership of `fd`.
   TrajectoryWriter(int fd, const std::filesystem::path& file, bool terrain_every_frame, int frames_written);
   ~TrajectoryWriter();

@@ -9,7 +9,7 @@
 #include <string>
 
 #include <sixmat/accuracy.h>
-#include <sixmat/checkpoint_bytes.h>
+#include <sixmat/errors.h>
 #include <sixmat/checkpoint_file.h>
 #include <sixmat/simulation.h>
 #include <sixmat/stability.h>

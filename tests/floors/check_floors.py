@@ -2,11 +2,13 @@
 """The floors' include rules (docs/architecture.md), checked on the sources.
 
 - A file of a floor includes headers of its own floor or of floors below it
-  only: kernel (1) < scene (2) < io, analysis (3, apart from each other) <
-  api (4). The public headers (include/sixmat) include only each other.
+  only: kernel and support, the file floor (1, apart from each other) <
+  scene (2) < io, analysis (3, apart from each other) < api (4). The public
+  headers (include/sixmat) include only each other.
 - python/, sweep/, viz/ and apps/ include only public headers
-  (<sixmat/...>), headers of their own folder, and apps/ those of viz/ (the
-  pictures it draws): they stand on the public API alone.
+  (<sixmat/...>), the file floor (support/), headers of their own folder,
+  and apps/ those of viz/ (the pictures it draws): they stand on the public
+  API and the file floor alone.
 - No two units (a header and its source) include each other, and no longer
   cycle runs through the units.
 Prints each violation as file:line and exits 1 when there is any.
@@ -16,11 +18,13 @@ import re
 import sys
 
 ROOT = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", ".."))
-FLOORS = [("include/sixmat", 0), ("kernel/src", 1), ("scene", 2), ("io", 3), ("analysis", 3), ("api", 4)]
+FLOORS = [("include/sixmat", 0), ("support", 1), ("kernel/src", 1), ("scene", 2), ("io", 3), ("analysis", 3), ("api", 4)]
 PUBLIC_ONLY = ["python", "sweep", "viz", "apps"]
 # What a public-only folder may include besides the public headers and its own.
 ALSO_ALLOWED = {"apps": ["viz/", "sdk/", "sweep/"]}
-INCLUDE_ROOTS = ["include", "kernel/src", "scene", "io", "analysis", "api", "viz", "sdk/conform", "sdk/template", "sweep"]
+# The file floor (support/) is internal, under every door.
+SHARED_BELOW = ["support/"]
+INCLUDE_ROOTS = ["include", "support", "kernel/src", "scene", "io", "analysis", "api", "viz", "sdk/conform", "sdk/template", "sweep"]
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
 
 
@@ -73,7 +77,7 @@ def main():
                 where = f"{rel}:{n}"
                 t_folder, t_level = floor_of(target)
                 if top in PUBLIC_ONLY:
-                    allowed = ["include/sixmat/", top + "/"] + ALSO_ALLOWED.get(top, [])
+                    allowed = ["include/sixmat/", top + "/"] + SHARED_BELOW + ALSO_ALLOWED.get(top, [])
                     if not any(target.startswith(a) for a in allowed):
                         problems.append(f"{where}: {top}/ includes {target}, not a public header")
                 elif level is not None and t_level is not None:

@@ -1,4 +1,4 @@
-#include "sixmat/bounded_read.h"
+#include "bounded_read.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

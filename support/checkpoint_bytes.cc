@@ -1,4 +1,4 @@
-#include "sixmat/checkpoint_bytes.h"
+#include "checkpoint_bytes.h"
 
 #include <fcntl.h>
 #include <sys/random.h>

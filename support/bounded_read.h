@@ -33,12 +33,13 @@ class SIXMAT_API FileReadError : public std::runtime_error {
 
 /// The whole of `file`, at most `max_bytes`. `what` names it in messages
 /// ("the world file": "FILE: cannot open the world file (...)").
-SIXMAT_API std::string read_bounded_file(const std::filesystem::path& file, std::uint64_t max_bytes,
+std::string read_bounded_file(const std::filesystem::path& file, std::uint64_t max_bytes,
                               const std::string& what);
 
 /// Hands `file` to `chunk` piece by piece (no whole copy in memory), with the
 /// same refusals as read_bounded_file.
-SIXMAT_API void read_file_chunks(const std::filesystem::path& file, std::uint64_t max_bytes, const std::string& what,
+void read_file_chunks(const std::filesystem::path& file, std::uint64_t max_bytes,
+                      const std::string& what,
                       const std::function<void(const char*, std::size_t)>& chunk);
 
 }  // namespace sixmat

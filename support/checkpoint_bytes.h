@@ -12,22 +12,16 @@
 #include <string_view>
 #include <vector>
 
-#include "sixmat/export.h"
+#include "sixmat/errors.h"
 
 namespace sixmat {
 
-/// A checkpoint that cannot be used; the message says which and why.
-class SIXMAT_API CheckpointError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// FNV-1a, 64 bits, continued from `h` (start with kFnvOffset).
 inline constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ULL;
-SIXMAT_API std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = kFnvOffset);
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = kFnvOffset);
 
 /// Appends values in the machine's byte order (the header records which).
-class SIXMAT_API ByteWriter {
+class ByteWriter {
  public:
   template <class T>
   void put(const T& x) {
@@ -56,7 +50,7 @@ class SIXMAT_API ByteWriter {
 
 /// Reads what ByteWriter wrote; running past the end throws CheckpointError
 /// naming `what` (the section being read).
-class SIXMAT_API ByteReader {
+class ByteReader {
  public:
   ByteReader(std::string_view data, std::string what) : data_(data), what_(std::move(what)) {}
   template <class T>
@@ -85,6 +79,6 @@ class SIXMAT_API ByteReader {
 /// Writes `bytes` to `file` atomically; throws std::runtime_error naming the
 /// file. The temporary file is FILE.tmp.<16 random hex digits>, created with
 /// O_EXCL | O_NOFOLLOW.
-SIXMAT_API void write_file_durably(const std::filesystem::path& file, std::string_view bytes);
+void write_file_durably(const std::filesystem::path& file, std::string_view bytes);
 
 }  // namespace sixmat

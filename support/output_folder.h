@@ -24,7 +24,7 @@ class SIXMAT_API OutputPathError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-class SIXMAT_API OutputFolder {
+class OutputFolder {
  public:
   /// Creates `dir` (and its parents) when missing and opens it. The folder
   /// itself may be reached through links: the user named it.

@@ -1,4 +1,4 @@
-#include "sixmat/output_folder.h"
+#include "output_folder.h"
 
 #include <fcntl.h>
 #include <limits.h>

@@ -1,4 +1,4 @@
-#include "sixmat/run_lock.h"
+#include "run_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>

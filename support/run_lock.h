@@ -20,7 +20,7 @@ class SIXMAT_API LockError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-class SIXMAT_API RunLock {
+class RunLock {
  public:
   /// Takes the lock of `what` (e.g. "the output folder out") through the lock
   /// file `name` in the folder open as `dirfd`, writing `holder` into it.
@@ -37,6 +37,6 @@ class SIXMAT_API RunLock {
 };
 
 /// "pid 1234: sixmat run world.toml" for the lock files of this process.
-SIXMAT_API std::string lock_holder(const std::string& command, const std::string& file);
+std::string lock_holder(const std::string& command, const std::string& file);
 
 }  // namespace sixmat
