@@ -39,6 +39,13 @@ constexpr std::size_t kMaxPending = 64;         // queued messages to one page b
 constexpr int kLoggedBadMessages = 20;          // per page; later ones are ignored silently
 constexpr auto kSlice = std::chrono::milliseconds(25);
 constexpr auto kFrameInterval = std::chrono::milliseconds(33);  // at most ~30 frames per second
+// A write to a page that has not finished in this long means the page does
+// not read: its socket is closed, so a dropped page never holds a socket.
+constexpr auto kWriteTimeout = std::chrono::seconds(5);
+// accept() failing (the process is out of descriptors): wait before the next
+// try, longer each time up to the most, instead of spinning.
+constexpr auto kAcceptBackoff = std::chrono::milliseconds(50);
+constexpr auto kAcceptBackoffMost = std::chrono::seconds(1);
 
 inline void note(const std::string& line) {
   std::fprintf(stderr, "sixmat serve: %s\n", line.c_str());
@@ -50,8 +57,12 @@ class Server;
 // One page's WebSocket.
 class Session : public std::enable_shared_from_this<Session> {
  public:
-  Session(tcp::socket socket, Server& server, std::string peer)
-      : ws_(std::move(socket)), server_(server), peer_(std::move(peer)) {}
+  Session(tcp::socket socket, Server& server, std::string peer, std::shared_ptr<std::size_t> open_count)
+      : ws_(std::move(socket)), watchdog_(ws_.get_executor()), server_(server), peer_(std::move(peer)),
+        open_count_(std::move(open_count)) {
+    ++*open_count_;
+  }
+  ~Session() { --*open_count_; }
   void start(http::request<http::string_body> req);
   void send(std::shared_ptr<const std::string> message, bool binary);
   void close();
@@ -67,10 +78,13 @@ class Session : public std::enable_shared_from_this<Session> {
     std::shared_ptr<const std::string> data;
     bool binary;
   };
+  void drop_socket();
   websocket::stream<beast::tcp_stream> ws_;
+  asio::steady_timer watchdog_;  // the write under way must end by kWriteTimeout
   beast::flat_buffer buffer_;
   Server& server_;
   std::string peer_;
+  std::shared_ptr<std::size_t> open_count_;  // the server's count of WebSocket sockets open
   std::deque<Out> queue_;                         // waiting to be written
   std::shared_ptr<const std::string> in_flight_;  // being written
   bool writing_ = false, open_ = false, closing_ = false;
@@ -81,7 +95,7 @@ class Session : public std::enable_shared_from_this<Session> {
 class Server {
  public:
   Server(asio::io_context& ioc, Simulation sim, const tcp::endpoint& at, bool loopback)
-      : ioc_(ioc), acceptor_(ioc), timer_(ioc), sim_(std::move(sim)), loopback_(loopback) {
+      : ioc_(ioc), acceptor_(ioc), timer_(ioc), accept_timer_(ioc), sim_(std::move(sim)), loopback_(loopback) {
     acceptor_.open(at.protocol());
     acceptor_.set_option(asio::socket_base::reuse_address(true));
     acceptor_.bind(at);
@@ -108,8 +122,10 @@ class Server {
   bool origin_allowed(std::string_view origin, std::string_view host) const {
     return origin.empty() || origin == "http://" + std::string(host);
   }
+  /// The count of WebSocket sockets open, closing ones included: the cap holds for them.
+  const std::shared_ptr<std::size_t>& websockets_open() const { return ws_open_; }
   bool join(const std::shared_ptr<Session>& s) {
-    if (sessions_.size() >= kMaxSessions || stopping_) return false;
+    if (sessions_.size() >= kMaxSessions || *ws_open_ > kMaxSessions || stopping_) return false;
     sessions_.insert(s);
     s->send(status(), false);
     s->send(frame(), true);
@@ -127,6 +143,7 @@ class Server {
     switch (cmd->kind) {
       case viewer::LiveCommand::Pause:
         paused = true;
+        pending_steps_ = 0;  // steps asked for by `step N` stop too
         break;
       case viewer::LiveCommand::Play:
         if (failed_) {
@@ -160,12 +177,23 @@ class Server {
  private:
   void accept() {
     acceptor_.async_accept([this](error_code ec, tcp::socket socket) {
-      if (ec) {
-        if (!stopping_) note("accept: " + ec.message());
-      } else {
+      if (stopping_) return;
+      if (!ec) {
+        accept_backoff_ = kAcceptBackoff;
+        accept_failing_ = false;
         serve_http(std::move(socket));
+        accept();
+        return;
       }
-      if (!stopping_) accept();
+      // Out of descriptors, say: the pending connection stays queued, so
+      // accepting again at once would spin. Said once until one succeeds.
+      if (!accept_failing_) note("accept: " + ec.message() + " (retrying; said once until a connection is accepted)");
+      accept_failing_ = true;
+      accept_timer_.expires_after(accept_backoff_);
+      accept_backoff_ = std::min<Clock::duration>(2 * accept_backoff_, kAcceptBackoffMost);
+      accept_timer_.async_wait([this](error_code wait) {
+        if (!wait && !stopping_) accept();
+      });
     });
   }
 
@@ -283,6 +311,7 @@ class Server {
     note("stopping at step " + std::to_string(sim_.step_count()));
     error_code ec;
     acceptor_.close(ec);
+    accept_timer_.cancel();
     for (const auto& s : std::vector<std::shared_ptr<Session>>(sessions_.begin(), sessions_.end()))
       s->close();
     // Close frames get a moment to leave; then the loop ends whatever is left.
@@ -293,12 +322,16 @@ class Server {
   asio::io_context& ioc_;
   tcp::acceptor acceptor_;
   asio::steady_timer timer_;
+  asio::steady_timer accept_timer_;
+  Clock::duration accept_backoff_ = kAcceptBackoff;
+  bool accept_failing_ = false;
   Simulation sim_;
   bool loopback_;
   std::shared_ptr<const std::string> page_;
   std::set<std::shared_ptr<Session>> sessions_;
   std::shared_ptr<std::size_t> http_open_ =
       std::make_shared<std::size_t>(0);  // outlives the server
+  std::shared_ptr<std::size_t> ws_open_ = std::make_shared<std::size_t>(0);  // likewise
   bool stopping_ = false, failed_ = false, limit_passed_ = false;
   long long pending_steps_ = 0;
   double credit_ = 0;

@@ -56,7 +56,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
                        "text/plain");
       }
       stream_.expires_never();
-      std::make_shared<Session>(stream_.release_socket(), server_, peer_)->start(std::move(req));
+      std::make_shared<Session>(stream_.release_socket(), server_, peer_, server_.websockets_open())->start(std::move(req));
       return;
     }
     if (req.method() != http::verb::get)
@@ -197,8 +197,16 @@ void Session::write() {
   in_flight_ = std::move(queue_.front().data);
   ws_.binary(queue_.front().binary);
   queue_.pop_front();
+  watchdog_.expires_after(kWriteTimeout);
+  watchdog_.async_wait([self = shared_from_this()](error_code ec) {
+    if (ec || !self->writing_) return;  // the write ended in time
+    note("page " + self->peer_ + " has not read for " + std::to_string(kWriteTimeout.count()) +
+         " s; closing its socket");
+    self->drop_socket();
+  });
   ws_.async_write(asio::buffer(*in_flight_),
                   [self = shared_from_this()](error_code ec, std::size_t) {
+                    self->watchdog_.cancel();
                     self->writing_ = false;
                     self->in_flight_.reset();
                     if (ec) {
@@ -219,10 +227,28 @@ void Session::close() {
   if (!writing_) finish_close();  // else the write under way calls it (one write at a time)
 }
 
+void Session::drop_socket() {
+  // The pending write ends with operation_aborted, and the read with it: the
+  // session lets go of the server and its socket is gone.
+  open_ = false;
+  server_.leave(shared_from_this());
+  error_code ec;
+  beast::get_lowest_layer(ws_).socket().shutdown(tcp::socket::shutdown_both, ec);
+  beast::get_lowest_layer(ws_).socket().close(ec);
+}
+
 void Session::finish_close() {
   if (!open_) return;
+  // A page that reads nothing never answers the close either.
+  watchdog_.expires_after(kWriteTimeout);
+  watchdog_.async_wait([self = shared_from_this()](error_code ec) {
+    if (!ec && self->open_) self->drop_socket();
+  });
   ws_.async_close(websocket::close_code::going_away,
-                  [self = shared_from_this()](error_code) { self->open_ = false; });
+                  [self = shared_from_this()](error_code) {
+                    self->open_ = false;
+                    self->watchdog_.cancel();
+                  });
 }
 
 }  // namespace sixmat::cli::live

@@ -1,0 +1,157 @@
+#!/usr/bin/python3
+"""`sixmat serve` keeps its limits for real: `pause` also stops the steps
+that `step N` queued; a page that stops reading has its socket closed by the
+server within the write timeout, so slow pages cannot hold sockets past the
+16-page cap; out of descriptors, accept() waits and says so once instead of
+spinning and logging each try."""
+
+import argparse
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import webtools  # noqa: E402
+
+failures = []
+
+
+def check(ok, what):
+    print(("ok    " if ok else "FAIL  ") + what, flush=True)
+    if not ok:
+        failures.append(what)
+
+
+def latest_step(ws, seconds):
+    """The step of the last status or frame seen while reading for `seconds`."""
+    step = None
+    deadline = time.monotonic() + seconds
+    ws.sock.settimeout(0.2)
+    while time.monotonic() < deadline:
+        try:
+            op, payload = ws.recv()
+        except (socket.timeout, TimeoutError):
+            continue
+        if op == 1:
+            m = re.search(rb'"step":(\d+)', payload)
+            if m:
+                step = int(m.group(1))
+    return step
+
+
+def sockets_of(pid):
+    n = 0
+    for fd in os.listdir(f"/proc/{pid}/fd"):
+        try:
+            n += os.readlink(f"/proc/{pid}/fd/{fd}").startswith("socket:")
+        except OSError:
+            pass
+    return n
+
+
+def stop(proc):
+    proc.send_signal(signal.SIGINT)
+    try:
+        return proc.wait(timeout=15)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        return "hung"
+
+
+def pause_clears_queued_steps(sixmat, world):
+    proc, port = webtools.start_serve(sixmat, world, ["--threads", "1"], log_file=subprocess.DEVNULL)
+    try:
+        ws = webtools.WebSocket("127.0.0.1", port)
+        ws.send_text("pause")
+        for _ in range(20):
+            ws.send_text("step 10000")  # 200,000 steps queued: many seconds of work
+        time.sleep(0.3)
+        ws.send_text("pause")
+        first = latest_step(ws, 1.0)
+        ws.send_text("speed 200")  # a status now tells the step
+        second = latest_step(ws, 1.0)
+        check(first is not None and second == first and second < 200000,
+              f"pause stops the steps queued by step N (step {first}, then {second})")
+        ws.close()
+    finally:
+        stop(proc)
+
+
+def slow_pages_lose_their_sockets(sixmat, world):
+    proc, port = webtools.start_serve(sixmat, world, ["--threads", "1", "--speed", "0"], log_file=subprocess.DEVNULL)
+    try:
+        base = sockets_of(proc.pid)
+        slow = []
+        for _ in range(12):
+            s = socket.socket()
+            s.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 1024)  # and never read
+            s.connect(("127.0.0.1", port))
+            s.sendall(b"GET /ws HTTP/1.1\r\nHost: localhost\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+                      b"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n")
+            slow.append(s)
+        driver = webtools.WebSocket("127.0.0.1", port)
+        for _ in range(150):  # each command's status goes to every page: the slow ones' queues overflow
+            driver.send_text("speed 0")
+            time.sleep(0.01)
+        held = sockets_of(proc.pid) - base
+        deadline = time.monotonic() + 15
+        while time.monotonic() < deadline and sockets_of(proc.pid) - base > 1:
+            time.sleep(0.25)
+        left = sockets_of(proc.pid) - base
+        check(left <= 1, f"pages that do not read lose their sockets ({held} held, {left} left after the timeout)")
+        for s in slow:
+            s.close()
+        driver.close()
+        check(proc.poll() is None, "sixmat serve is still running")
+    finally:
+        stop(proc)
+
+
+def accept_backs_off_at_the_descriptor_limit(sixmat, world):
+    log = open(os.path.join(os.environ.get("TMPDIR", "/tmp"), f"sixmat_serve_limits_{os.getpid()}.log"), "w+")
+    cmd = ["prlimit", "--nofile=40", sixmat, "serve", world, "--port", "0", "--threads", "1"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=log, text=True)
+    line = proc.stdout.readline()
+    port = int(line.split("http://", 1)[1].split("/", 1)[0].rsplit(":", 1)[1])
+    held = []
+    try:
+        for _ in range(60):
+            try:
+                held.append(socket.create_connection(("127.0.0.1", port), timeout=2))
+            except OSError:
+                break
+        time.sleep(1.5)
+        check(proc.poll() is None, "sixmat serve runs on at its descriptor limit")
+    finally:
+        for s in held:
+            s.close()
+        code = stop(proc)
+    log.seek(0)
+    lines = [x for x in log.read().splitlines() if "accept:" in x]
+    log.close()
+    check(1 <= len(lines) <= 5, f"accept() at the descriptor limit is logged once, not in a loop ({len(lines)} lines)")
+    check(code == 0, f"SIGINT stops it with status 0 (got {code})")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--sixmat", required=True)
+    ap.add_argument("--source", required=True)
+    args = ap.parse_args()
+    world = os.path.join(args.source, "worlds", "roller_flat.toml")
+    pause_clears_queued_steps(args.sixmat, world)
+    slow_pages_lose_their_sockets(args.sixmat, world)
+    accept_backs_off_at_the_descriptor_limit(args.sixmat, world)
+    if failures:
+        print(f"{len(failures)} failure(s)")
+        return 1
+    print("all as expected")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
