@@ -1,11 +1,13 @@
 """What the compiled core (sixmat._core) takes from Python: the exception
 classes, the declared keys of an entity written in Python, and TOML text of
 the values World.load's `set` gives."""
+import hashlib
 import inspect
 import json
 import math
 import numbers
 import sys
+import types
 from collections.abc import Mapping
 
 import numpy as np
@@ -102,15 +104,49 @@ def _key(entity, key, p):
     return (str(key), kind, number, text, values, low, high, choices, str(p.unit), str(p.help))
 
 
+def _code_digest(code, h):
+    """Feeds a code object's instructions, names and constants to `h`
+    (nested code objects too); not marshal, whose bytes vary with reference
+    counts between processes."""
+    h.update(code.co_code)
+    h.update(repr((code.co_names, code.co_varnames, code.co_freevars)).encode())
+    for c in code.co_consts:
+        if isinstance(c, types.CodeType):
+            _code_digest(c, h)
+        else:
+            h.update(repr(c).encode())
+
+
+def _compiled_fingerprint(cls):
+    """A digest of the class's compiled code and plain attributes, bases
+    included: for a class whose source cannot be read (python -c, exec),
+    another class under the same name then differs all the same."""
+    h = hashlib.sha256()
+    for klass in getattr(cls, "__mro__", (cls,)):
+        if klass is object:
+            continue
+        h.update(f"{klass.__module__}.{klass.__qualname__}".encode())
+        for name, value in sorted(vars(klass).items()):
+            fn = getattr(value, "__func__", value)
+            code = getattr(fn, "__code__", None)
+            h.update(name.encode())
+            if isinstance(code, types.CodeType):
+                _code_digest(code, h)
+            elif isinstance(value, (bool, int, float, str, tuple, list, dict, type(None))):
+                h.update(repr(value).encode())
+    return h.hexdigest()
+
+
 def _code_of(cls):
     """The source of the class's module (or of the class): a checkpoint
-    refuses to go on with other code."""
+    refuses to go on with other code. Without a source, a digest of the
+    compiled code stands for it."""
     for target in (inspect.getmodule(cls), cls):
         try:
             return f"{cls.__module__}.{cls.__qualname__}\n" + inspect.getsource(target)
         except (OSError, TypeError):
             continue
-    return f"{cls.__module__}.{cls.__qualname__}"
+    return f"{cls.__module__}.{cls.__qualname__}\n<no source; compiled code {_compiled_fingerprint(cls)}>"
 
 
 def entity_spec(entity, cls):
