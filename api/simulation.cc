@@ -14,6 +14,7 @@
 #include "integrators/step.h"
 #include "step/paper_step.h"
 #include "terrain_store_impl.h"
+#include "thread_count.h"
 #include "part_names.h"
 
 namespace sixmat {
@@ -57,7 +58,7 @@ std::unique_ptr<World> fresh_world(const Simulation::Impl& s) {
 }
 
 std::unique_ptr<Simulation::Impl> build(std::unique_ptr<Simulation::Impl> s, const LoadOptions& options) {
-  if (options.threads) s->definition.simulation.threads = *options.threads;
+  if (options.threads) s->definition.simulation.threads = checked_thread_count(*options.threads, "threads");
   s->terrain_store = options.terrains;
   if (!options.build) return s;
   s->world = fresh_world(*s);
@@ -188,7 +189,7 @@ const OutputDef& Simulation::outputs() const { return impl_->definition.output; 
 int Simulation::particles() const { return impl_->w().size(); }
 int Simulation::moving() const { return impl_->w().moving(); }
 int Simulation::threads() const { return impl_->w().pool().size(); }
-void Simulation::set_threads(int threads) { impl_->w().set_threads(threads); }
+void Simulation::set_threads(int threads) { impl_->w().set_threads(checked_thread_count(threads, "threads")); }
 
 std::string Simulation::thread_shortfall() const {
   const ThreadPool& pool = impl_->w().pool();

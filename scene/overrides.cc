@@ -90,6 +90,7 @@ std::size_t array_index(const std::string& part, std::size_t size, const std::st
 void apply_one(toml::table& root, const std::string& key, const std::string& value) {
   const std::string where = override_source(key, value);
   const std::vector<std::string> parts = split_path(key);
+  if (parts.empty()) throw InputError({where + ": the key is empty (simulation.<key>, output.<key>, entity.<name>.<key>, terrain.<name>.<key>)"});
   for (const std::string& p : parts) {
     if (p.empty()) throw InputError({where + ": a key path has no empty parts"});
   }

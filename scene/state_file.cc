@@ -3,9 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <set>
+#include <sstream>
 
+#include "bounded_read.h"
 #include "error_list.h"
 #include "toml_values.h"
 
@@ -30,28 +31,29 @@ const char* kColumn[kFields] = {"index", "entity", "local", "x", "y", "z", "vx",
 
 }  // namespace
 
-StartState read_state_file(const std::string& file, const std::string& entity, int n,
-                           const std::string& named_at) {
-  std::error_code ec;
-  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
-  std::ifstream in(file, std::ios::binary);
-  if (ec || !in) throw InputError({named_at + ": cannot open the state file '" + shown(file) + "'"});
-  if (bytes > kMaxStateFileBytes) {
-    throw InputError({file + ": " + std::to_string(bytes) + " bytes; a state file is at most " +
-                      std::to_string(kMaxStateFileBytes) + " (it is refused unread)"});
+StateFile read_state_rows(const std::string& file, const std::set<std::string>& entities, const std::string& named_at) {
+  StateFile out;
+  out.file = file;
+  std::string text;
+  try {
+    // Regular files only, size first: a FIFO or a device is refused before it can block the load.
+    text = read_bounded_file(file, kMaxStateFileBytes, "the state file");
+  } catch (const FileReadError& e) {
+    if (e.too_large()) {
+      out.errors.push_back(file + ": " + std::to_string(e.size()) + " bytes; a state file is at most " +
+                           std::to_string(kMaxStateFileBytes) + " (it is refused unread)");
+    } else {
+      out.errors.push_back(named_at + ": cannot open the state file '" + shown(file) + "' (" + e.what() + ")");
+    }
+    return out;
   }
   ErrorList errors;
   auto at = [&](long long line) { return file + ":" + std::to_string(line); };
-  StartState s;
-  s.p.setZero(3, n);
-  s.v.setZero(3, n);
-  s.m.setZero(3, n);
-  int found = 0;  // rows of the entity so far
-  long long line_no = 0, last_row_line = 0;
-  std::set<std::string> others;  // names of the entities in the file, for a missing one
+  std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
-    ++line_no;
+    ++out.lines;
+    const long long line_no = out.lines;
     if (line.size() > kMaxStateLineBytes) {
       errors.add_plain(at(line_no) + ": a line of more than " + std::to_string(kMaxStateLineBytes) +
                        " bytes; this is not a --dump-state file");
@@ -90,52 +92,79 @@ StartState read_state_file(const std::string& file, const std::string& entity, i
       errors.add_plain(at(line_no) + ": 'local' must be a whole number, not '" + shown(fields[2]) + "'");
       continue;
     }
-    if (fields[1] != entity) {
-      if (others.size() < 20) others.insert(fields[1]);
+    if (!entities.count(fields[1])) {
+      if (out.others.size() < 20) out.others.insert(fields[1]);
       continue;
     }
-    double values[9];
+    StateFile::Row row;
+    row.line = line_no;
+    row.local = local;
     bool ok = true;
     for (int k = 0; k < 9 && ok; ++k) {
-      if (!real(fields[3 + k], values[k]) || !std::isfinite(values[k])) {
+      if (!real(fields[3 + k], row.values[k]) || !std::isfinite(row.values[k])) {
         errors.add_plain(at(line_no) + ": '" + kColumn[3 + k] + "' must be a finite number, not '" +
                          shown(fields[3 + k]) + "'");
         ok = false;
       }
     }
-    if (!ok) continue;
-    if (local != found) {
-      errors.add_plain(at(line_no) + ": entity '" + entity + "' row with local " + std::to_string(local) +
-                       ", expected " + std::to_string(found) + " (its rows are its particles 0 .. " +
-                       std::to_string(n - 1) + " in order)");
-      break;
+    if (ok) out.rows[fields[1]].push_back(row);
+  }
+  try {
+    errors.throw_if_any();
+  } catch (const InputError& e) {
+    out.errors = e.messages();
+  }
+  return out;
+}
+
+StartState state_of(const StateFile& f, const std::string& entity, int n) {
+  if (!f.errors.empty()) throw InputError(f.errors);
+  const std::string& file = f.file;
+  auto at = [&](long long line) { return file + ":" + std::to_string(line); };
+  if (f.lines == 0) throw InputError({file + ": empty; expected a --dump-state file"});
+  const auto it = f.rows.find(entity);
+  if (it == f.rows.end() || it->second.empty()) {
+    std::string list;
+    std::set<std::string> names = f.others;
+    for (const auto& [name, rows] : f.rows) {
+      if (!rows.empty() && names.size() < 20) names.insert(name);
+    }
+    for (const std::string& o : names) list += (list.empty() ? "" : ", ") + shown(o);
+    throw InputError({file + ": no rows of entity '" + entity + "' (entities in the file: " +
+                      (list.empty() ? "none" : list) + ")"});
+  }
+  StartState s;
+  s.p.setZero(3, n);
+  s.v.setZero(3, n);
+  s.m.setZero(3, n);
+  int found = 0;
+  for (const StateFile::Row& row : it->second) {
+    if (row.local != found) {
+      throw InputError({at(row.line) + ": entity '" + entity + "' row with local " + std::to_string(row.local) +
+                        ", expected " + std::to_string(found) + " (its rows are its particles 0 .. " +
+                        std::to_string(n - 1) + " in order)"});
     }
     if (found >= n) {
-      errors.add_plain(at(line_no) + ": entity '" + entity + "' has " + std::to_string(n) +
-                       " particles; the file holds more rows of it");
-      break;
+      throw InputError({at(row.line) + ": entity '" + entity + "' has " + std::to_string(n) +
+                        " particles; the file holds more rows of it"});
     }
     for (int a = 0; a < 3; ++a) {
-      s.p(a, found) = values[a];
-      s.v(a, found) = values[3 + a];
-      s.m(a, found) = values[6 + a];
+      s.p(a, found) = row.values[a];
+      s.v(a, found) = row.values[3 + a];
+      s.m(a, found) = row.values[6 + a];
     }
     ++found;
-    last_row_line = line_no;
   }
-  if (in.bad()) errors.add_plain(file + ": read error");
-  if (errors.empty() && line_no == 0) errors.add_plain(file + ": empty; expected a --dump-state file");
-  if (errors.empty() && found == 0) {
-    std::string list;
-    for (const std::string& o : others) list += (list.empty() ? "" : ", ") + shown(o);
-    errors.add_plain(file + ": no rows of entity '" + entity + "' (entities in the file: " +
-                     (list.empty() ? "none" : list) + ")");
-  } else if (errors.empty() && found < n) {
-    errors.add_plain(at(last_row_line) + ": the file holds " + std::to_string(found) + " rows of entity '" +
-                     entity + "'; it has " + std::to_string(n) + " particles");
+  if (found < n) {
+    throw InputError({at(it->second.back().line) + ": the file holds " + std::to_string(found) + " rows of entity '" +
+                      entity + "'; it has " + std::to_string(n) + " particles"});
   }
-  errors.throw_if_any();
   return s;
+}
+
+StartState read_state_file(const std::string& file, const std::string& entity, int n,
+                           const std::string& named_at) {
+  return state_of(read_state_rows(file, {entity}, named_at), entity, n);
 }
 
 }  // namespace sixmat

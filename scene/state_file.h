@@ -4,8 +4,12 @@
 // problem is reported as file:line.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <map>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "core/initial_motion.h"
 
@@ -24,5 +28,26 @@ inline constexpr std::size_t kMaxStateLineBytes = 1024;
 /// was named ("world.toml:7:9"), for the message of a file that is missing.
 StartState read_state_file(const std::string& file, const std::string& entity, int n,
                            const std::string& named_at);
+
+/// A state file read once, its rows of `entities` kept: the copies of a
+/// `replicate` that start from one dump read it once, not once each.
+struct StateFile {
+  struct Row {
+    long long line = 0, local = 0;
+    std::array<double, 9> values{};  // x y z vx vy vz mx my mz
+  };
+  std::string file;
+  long long lines = 0;
+  std::map<std::string, std::vector<Row>> rows;  // by entity, in file order
+  std::set<std::string> others;                  // some other entities' names, for messages
+  std::vector<std::string> errors;               // the file's own problems (up to ErrorList's count)
+};
+/// Reads `file` (regular files only, at most kMaxStateFileBytes) for the
+/// rows of `entities`; problems are kept in `errors`, for each entity that
+/// asks.
+StateFile read_state_rows(const std::string& file, const std::set<std::string>& entities, const std::string& named_at);
+/// Entity `entity`'s start (n particles, locals 0 .. n-1 in order) from a
+/// file read by read_state_rows; throws InputError as read_state_file.
+StartState state_of(const StateFile& file, const std::string& entity, int n);
 
 }  // namespace sixmat

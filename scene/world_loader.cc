@@ -250,16 +250,50 @@ WorldDefinition read_world_file(const fs::path& file, PluginRegistry& registry,
 
 namespace {
 
+// The state files the entities start from, each read once for every entity
+// that names it (the copies of a replicate name one file).
+class StateFiles {
+ public:
+  explicit StateFiles(const WorldDefinition& def) {
+    for (const ComponentDef& c : def.entities) {
+      if (!c.initial.state_file.empty()) wanted_[c.initial.state_file].insert(c.name);
+    }
+  }
+  const StateFile& get(const ComponentDef& c) {
+    auto it = read_.find(c.initial.state_file);
+    if (it == read_.end()) {
+      it = read_.emplace(c.initial.state_file, read_state_rows(c.initial.state_file, wanted_[c.initial.state_file],
+                                                               place_text(c.initial.state_at)))
+               .first;
+      // The file's own problems are said once, by the first entity that reads it.
+      file_errors_ = it->second.errors;
+    } else {
+      file_errors_.clear();
+    }
+    return it->second;
+  }
+  const std::vector<std::string>& new_file_errors() const { return file_errors_; }
+
+ private:
+  std::map<std::string, std::set<std::string>> wanted_;
+  std::map<std::string, StateFile> read_;
+  std::vector<std::string> file_errors_;
+};
+
 // The entity's start beyond its plugin (initial_motion.h); its state file
 // is read now that the entity's particle count is known.
-InitialMotion initial_motion(const ComponentDef& c, int particles, ErrorList& errors) {
+InitialMotion initial_motion(const ComponentDef& c, int particles, StateFiles& files, ErrorList& errors) {
   InitialMotion m;
   m.velocity = c.initial.velocity;
   m.jitter = {c.initial.jitter_position, c.initial.jitter_velocity, c.initial.jitter_seed};
   if (!c.initial.state_file.empty()) {
+    const StateFile& f = files.get(c);
+    if (!f.errors.empty()) {
+      for (const std::string& line : files.new_file_errors()) errors.add_plain(line);
+      return m;
+    }
     try {
-      m.state = std::make_shared<StartState>(
-          read_state_file(c.initial.state_file, c.name, particles, place_text(c.initial.state_at)));
+      m.state = std::make_shared<StartState>(state_of(f, c.name, particles));
     } catch (const InputError& e) {
       for (const std::string& line : e.messages()) errors.add_plain(line);
     }
@@ -283,6 +317,7 @@ std::unique_ptr<World> build_world(const WorldDefinition& def, TerrainCache* ter
                     (err.key.empty() ? "" : "'" + err.key + "': ") + err.message);
   };
   long long moving = 0;
+  StateFiles state_files(def);
   for (const ComponentDef& c : def.entities) {
     PluginError err;
     auto e = c.plugin->create_entity(c.params, err);
@@ -301,7 +336,7 @@ std::unique_ptr<World> build_world(const WorldDefinition& def, TerrainCache* ter
       break;
     }
     moving += n;
-    InitialMotion motion = initial_motion(c, static_cast<int>(n), errors);
+    InitialMotion motion = initial_motion(c, static_cast<int>(n), state_files, errors);
     builder.add_entity(c.name, c.plugin->name(), std::move(e), c.placement, std::move(motion));
   }
   // Terrains: made here, or once per set in `terrains` and shared.

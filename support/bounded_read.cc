@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 namespace sixmat {
@@ -102,6 +103,11 @@ std::string read_bounded_file(const std::filesystem::path& file, std::uint64_t m
   out.reserve(static_cast<std::size_t>(size));
   read_capped(fd.get(), file, max_bytes, what, [&](const char* p, std::size_t n) { out.append(p, n); });
   return out;
+}
+
+std::uint64_t regular_file_size(const std::filesystem::path& file, const std::string& what) {
+  Fd fd;
+  return open_checked(file, std::numeric_limits<std::uint64_t>::max(), what, fd);
 }
 
 void read_file_chunks(const std::filesystem::path& file, std::uint64_t max_bytes, const std::string& what,

@@ -36,6 +36,12 @@ class SIXMAT_API FileReadError : public std::runtime_error {
 std::string read_bounded_file(const std::filesystem::path& file, std::uint64_t max_bytes,
                               const std::string& what);
 
+/// The size of `file` after checking, without blocking, that it is a
+/// regular file (a FIFO, a device or a folder: FileReadError); for readers
+/// that stream a file of any size (a trajectory) and bound what they
+/// allocate by it.
+std::uint64_t regular_file_size(const std::filesystem::path& file, const std::string& what);
+
 /// Hands `file` to `chunk` piece by piece (no whole copy in memory), with the
 /// same refusals as read_bounded_file.
 void read_file_chunks(const std::filesystem::path& file, std::uint64_t max_bytes,

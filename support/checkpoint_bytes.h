@@ -1,7 +1,6 @@
 // The byte level of checkpoints (docs/checkpoints.md): a bounds-checked
-// little codec for numbers, strings and arrays, a 64-bit FNV-1a hash, and
-// files written atomically (temporary file in the same folder, fsync, rename,
-// fsync of the folder), so a crash leaves the old file or the new one.
+// little codec for numbers, strings and arrays and a 64-bit FNV-1a hash; the
+// files are written atomically by file_write.h.
 #pragma once
 
 #include <cstdint>
@@ -12,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "file_write.h"  // write_file_durably, the way checkpoints are written
 #include "sixmat/errors.h"
 
 namespace sixmat {
@@ -75,10 +75,5 @@ class ByteReader {
   std::size_t pos_ = 0;
   std::string what_;
 };
-
-/// Writes `bytes` to `file` atomically; throws std::runtime_error naming the
-/// file. The temporary file is FILE.tmp.<16 random hex digits>, created with
-/// O_EXCL | O_NOFOLLOW.
-void write_file_durably(const std::filesystem::path& file, std::string_view bytes);
 
 }  // namespace sixmat

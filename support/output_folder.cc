@@ -36,7 +36,19 @@ OutputFolder::OutputFolder(const fs::path& dir, bool allow_any_path)
     : dir_(dir.empty() ? fs::path(".") : dir), allow_any_(allow_any_path) {
   std::error_code ec;
   fs::create_directories(dir_, ec);
-  if (ec) fail(dir_.string() + ": cannot create the output folder: " + ec.message());
+  if (ec) {
+    // Name the part that stops it: out.csv/sub, where out.csv is a file.
+    for (fs::path up = dir_; !up.empty() && up != up.parent_path(); up = up.parent_path()) {
+      struct stat st {};
+      if (::stat(up.c_str(), &st) == 0) {
+        if (!S_ISDIR(st.st_mode)) {
+          fail(dir_.string() + ": cannot create the output folder: " + up.string() + " is a file, not a folder");
+        }
+        break;
+      }
+    }
+    fail(dir_.string() + ": cannot create the output folder: " + ec.message());
+  }
   fd_ = ::open(dir_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd_ < 0) fail(dir_.string() + ": cannot open the output folder: " + error_text(errno));
 }
@@ -130,25 +142,53 @@ void OutputFolder::check_writable(const std::string& name, bool folder) const {
 
 int OutputFolder::open_for_writing(const std::string& name, bool append) const {
   const fs::path full = join(name);
-  const int mode = O_WRONLY | O_CREAT | O_CLOEXEC | (append ? O_APPEND : O_TRUNC);
+  // O_NONBLOCK: a FIFO without a reader fails at once instead of blocking
+  // the run; what is not a regular file is refused before a byte is written.
+  const int mode = O_WRONLY | O_CREAT | O_CLOEXEC | O_NONBLOCK | (append ? O_APPEND : O_TRUNC);
+  int fd = -1;
   if (follows(name)) {
-    const int fd = ::open(full.c_str(), mode, 0644);
+    // With --allow-any-path a link is followed, as the user wrote it; what it
+    // names must still be a regular file.
+    struct stat st {};
+    if (::stat(full.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+      fail(full.string() + ": is not a regular file; outputs are written only into regular files");
+    }
+    fd = ::open(full.c_str(), mode, 0644);
     if (fd < 0) fail(full.string() + ": cannot write: " + error_text(errno));
-    return fd;
+  } else {
+    std::string leaf;
+    const int dirfd = parent_of(name, leaf);
+    const Closer closer{dirfd};
+    const std::string kind = special_file_kind(dirfd, leaf);
+    if (kind == "a symbolic link") refuse_link(dirfd, leaf, full.string());
+    if (!kind.empty()) fail(full.string() + ": is " + kind + ", not a regular file; outputs are written only into regular files");
+    fd = ::openat(dirfd, leaf.c_str(), mode | O_NOFOLLOW, 0644);
+    if (fd < 0) {
+      const int err = errno;
+      if (special_file_kind(dirfd, leaf) == "a symbolic link") refuse_link(dirfd, leaf, full.string());
+      fail(full.string() + ": cannot write: " + error_text(err));
+    }
+  }
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    fail(full.string() + ": is not a regular file; outputs are written only into regular files");
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return fd;
+}
+
+void OutputFolder::write_file(const std::string& name, std::string_view bytes) const {
+  const fs::path full = join(name);
+  if (follows(name)) {
+    write_file_durably(full, bytes);
+    return;
   }
   std::string leaf;
   const int dirfd = parent_of(name, leaf);
   const Closer closer{dirfd};
-  const int fd = ::openat(dirfd, leaf.c_str(), mode | O_NOFOLLOW, 0644);
-  if (fd < 0) {
-    const int err = errno;
-    struct stat st {};
-    if (::fstatat(dirfd, leaf.c_str(), &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISLNK(st.st_mode)) {
-      refuse_link(dirfd, leaf, full.string());
-    }
-    fail(full.string() + ": cannot write: " + error_text(err));
-  }
-  return fd;
+  if (special_file_kind(dirfd, leaf) == "a symbolic link") refuse_link(dirfd, leaf, full.string());
+  write_file_at(dirfd, leaf, full.string(), bytes);
 }
 
 int OutputFolder::open_existing(const std::string& name, bool write) const {

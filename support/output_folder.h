@@ -11,18 +11,11 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
-#include "sixmat/export.h"
+#include "file_write.h"
 
 namespace sixmat {
-
-/// An output that cannot be written where it is asked for: a link, a missing
-/// or unwritable folder, a name too long, a folder where a file belongs.
-/// Bad input: found before the first step (exit 2).
-class SIXMAT_API OutputPathError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 class OutputFolder {
  public:
@@ -45,6 +38,10 @@ class OutputFolder {
   /// Opens `name` for writing: truncated, or (append) added to. Returns the
   /// descriptor (the caller closes it).
   int open_for_writing(const std::string& name, bool append) const;
+  /// Writes `bytes` as `name` whole and atomically (file_write.h): a
+  /// temporary file beside it, renamed over it; what is not a regular file
+  /// there is refused and left as it is.
+  void write_file(const std::string& name, std::string_view bytes) const;
   /// Opens an existing file for reading (and, with `write`, cutting);
   /// returns -1 when it does not exist. A link is refused.
   int open_existing(const std::string& name, bool write) const;

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <limits>
 #include <sstream>
 
+#include "bounded_read.h"
 #include "sixmat/errors.h"
 #include "sweep_spec.h"
+#include "thread_count.h"
 #include "toml_text.h"
 
 namespace sixmat::sweep {
@@ -120,15 +122,16 @@ void read_range(Reader& in, const toml::node& n, Vary& v) {
     in.error(n, "'range' makes more than " + std::to_string(kMaxRuns) + " values");
     return;
   }
-  for (long long k = 0; k < static_cast<long long>(count); ++k) {
-    if (whole) {
-      v.values.push_back(std::to_string(a->get(0)->as_integer()->get() + k * a->get(2)->as_integer()->get()));
-      continue;
-    }
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.12g", *from + static_cast<double>(k) * *step);
-    v.values.push_back(float_text(std::strtod(buf, nullptr)));
+  Vary::Steps s;
+  s.whole = whole;
+  if (whole) {
+    s.from_whole = a->get(0)->as_integer()->get();
+    s.step_whole = a->get(2)->as_integer()->get();
   }
+  s.from = *from;
+  s.step = *step;
+  s.count = static_cast<long long>(count);
+  v.steps = s;
 }
 
 void read_vary(Reader& in, const toml::table& t, SweepSpec& spec) {
@@ -163,7 +166,10 @@ void read_vary(Reader& in, const toml::table& t, SweepSpec& spec) {
   if (auto n = t.get("seeds")) {
     ++sources;
     if (auto count = in.integer(*n, "seeds", 1, kMaxRuns)) {
-      for (long long s = 1; s <= *count; ++s) v.values.push_back(std::to_string(s));
+      Vary::Steps s;
+      s.from_whole = 1;
+      s.count = *count;
+      v.steps = s;
     }
   }
   if (sources != 1) in.error(v.place, "[[vary]] needs exactly one of 'values', 'range' or 'seeds'");
@@ -191,6 +197,12 @@ void read_sweep_table(Reader& in, const toml::table& t, const std::filesystem::p
       // In the order written (a table iterates its keys sorted): a later key wins.
       std::vector<std::pair<std::pair<int, int>, std::pair<std::string, std::string>>> keys;
       for (auto&& [key, value] : *s) {
+        if (!plausible_key(std::string(key.str()))) {
+          in.error(in.place(key.source()), "'set' keys are paths into the world: simulation.<key>, output.<key>, "
+                                           "entity.<name>.<key> or terrain.<name or index>.<key>, not '" +
+                                               std::string(key.str()) + "'");
+          continue;
+        }
         const auto& at = key.source().begin;
         keys.push_back({{static_cast<int>(at.line), static_cast<int>(at.column)}, {std::string(key.str()), toml_text(value)}});
       }
@@ -204,7 +216,11 @@ void read_sweep_table(Reader& in, const toml::table& t, const std::filesystem::p
   if (auto n = t.get("duration")) spec.duration = in.number(*n, "duration", 1e-12, 1e12);
   if (spec.steps && spec.duration) in.error(*t.get("duration"), "give 'steps' or 'duration', not both");
   if (auto n = t.get("threads")) {
-    if (auto x = in.integer(*n, "threads", 0, 1024)) spec.threads = static_cast<int>(*x);
+    if (auto x = in.integer(*n, "threads", std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max())) {
+      const std::string problem = thread_count_problem(*x);
+      if (problem.empty()) spec.threads = static_cast<int>(*x);
+      else in.error(*n, problem);
+    }
   }
 }
 
@@ -234,6 +250,7 @@ void read_plot(Reader& in, const toml::table& t, SweepSpec& spec) {
       if (auto s = in.string(*n, key)) *field = *s;
     }
   }
+  p.file_place = t.get("file") ? in.place(*t.get("file")) : p.place;
   if (p.x.empty() || p.y.empty() || p.file.empty()) in.error(p.place, "[[plot]] needs 'x', 'y' and 'file'");
   spec.plots.push_back(std::move(p));
 }
@@ -265,11 +282,19 @@ void each_table(Reader& in, const toml::node& n, const char* key, F&& f) {
 
 }  // namespace
 
+std::string Vary::value(long long k) const {
+  if (!steps) return values[static_cast<std::size_t>(k)];
+  if (steps->whole) return std::to_string(steps->from_whole + k * steps->step_whole);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.12g", steps->from + static_cast<double>(k) * steps->step);
+  return float_text(std::strtod(buf, nullptr));
+}
+
 long long run_count(const SweepSpec& spec) {
   if (spec.vary.empty()) return 1;
-  long long n = spec.zip ? static_cast<long long>(spec.vary[0].values.size()) : 1;
+  long long n = spec.zip ? spec.vary[0].count() : 1;
   for (const Vary& v : spec.vary) {
-    const long long k = static_cast<long long>(v.values.size());
+    const long long k = v.count();
     if (spec.zip) continue;
     if (k == 0) return 0;
     if (n > kMaxRuns / k) return kMaxRuns + 1;
@@ -302,12 +327,16 @@ SweepSpec read_sweep_text(const std::string& text, const std::string& name, cons
   if (auto n = root.get("output")) {
     if (const toml::table* t = n->as_table()) {
       in.reject_unknown(*t, {"table"}, "[output]");
-      if (auto tn = t->get("table")) spec.table = in.string(*tn, "table").value_or("");
+      if (auto tn = t->get("table")) {
+        spec.table = in.string(*tn, "table").value_or("");
+        spec.table_place = in.place(*tn);
+      }
     } else {
       in.error(*n, "'output' must be a table: write [output]");
     }
   }
   if (spec.table.empty()) spec.table = std::filesystem::path(name).stem().string() + ".csv";
+  if (spec.table_place.empty()) spec.table_place = name + ":1:1";
   if (auto n = root.get("plot")) each_table(in, *n, "plot", [&](const toml::table& t) { read_plot(in, t, spec); });
   if (auto n = root.get("share")) each_table(in, *n, "share", [&](const toml::table& t) { read_share(in, t, spec); });
   for (std::size_t a = 0; a < spec.vary.size(); ++a) {
@@ -316,10 +345,10 @@ SweepSpec read_sweep_text(const std::string& text, const std::string& name, cons
         in.error(spec.vary[a].place, "key '" + spec.vary[a].key + "' is varied twice (first at " + spec.vary[b].place + ")");
       }
     }
-    if (spec.zip && spec.vary[a].values.size() != spec.vary[0].values.size()) {
+    if (spec.zip && spec.vary[a].count() != spec.vary[0].count()) {
       in.error(spec.vary[a].place, "combine = \"zip\" needs lists of one length: this one has " +
-                                       std::to_string(spec.vary[a].values.size()) + " values, the first " +
-                                       std::to_string(spec.vary[0].values.size()));
+                                       std::to_string(spec.vary[a].count()) + " values, the first " +
+                                       std::to_string(spec.vary[0].count()));
     }
   }
   if (run_count(spec) > kMaxRuns) {
@@ -330,13 +359,15 @@ SweepSpec read_sweep_text(const std::string& text, const std::string& name, cons
 }
 
 SweepSpec read_sweep_file(const std::filesystem::path& file) {
-  std::ifstream f(file, std::ios::binary);
-  if (!f) throw InputError({file.string() + ": cannot open the sweep file"});
-  std::string text(kMaxFileBytes + 1, '\0');
-  f.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(f.gcount()));
-  if (text.size() > kMaxFileBytes) {
-    throw InputError({file.string() + ": more than " + std::to_string(kMaxFileBytes) + " bytes; not a sweep file"});
+  std::string text;
+  try {
+    // Regular files only, size first: a FIFO or a device is refused before it can block.
+    text = read_bounded_file(file, kMaxFileBytes, "the sweep file");
+  } catch (const FileReadError& e) {
+    if (e.too_large()) {
+      throw InputError({file.string() + ":1:1: more than " + std::to_string(kMaxFileBytes) + " bytes; not a sweep file"});
+    }
+    throw InputError({e.what()});
   }
   return read_sweep_text(text, file.string(), file.parent_path());
 }
@@ -345,9 +376,9 @@ std::vector<std::string> run_values(const SweepSpec& spec, long long run) {
   std::vector<std::string> values(spec.vary.size());
   long long rest = run;
   for (std::size_t k = spec.vary.size(); k-- > 0;) {
-    const auto& list = spec.vary[k].values;
-    const long long size = static_cast<long long>(list.size());
-    values[k] = list[static_cast<std::size_t>(spec.zip ? run : rest % size)];
+    const Vary& v = spec.vary[k];
+    const long long size = v.count();
+    values[k] = v.value(spec.zip ? run : rest % size);
     if (!spec.zip) rest /= size;
   }
   return values;

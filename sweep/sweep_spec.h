@@ -15,15 +15,31 @@ namespace sixmat::sweep {
 using Overrides = std::vector<std::pair<std::string, std::string>>;
 
 /// One [[vary]]: a key of the world and its values, as override text.
+/// `values = [...]` is kept as written; a `range` or `seeds` is kept as its
+/// rule and each value made when a run asks for it, so that a list of 10^7
+/// values costs no memory and the run count is checked before anything is
+/// made.
 struct Vary {
   std::string key;
-  std::vector<std::string> values;
+  std::vector<std::string> values;  // as listed (empty for a range or seeds)
+  struct Steps {
+    bool whole = true;           // whole numbers: from_whole + k step_whole
+    long long from_whole = 0, step_whole = 1;
+    double from = 0, step = 1;   // otherwise from + k step, rounded to 12 digits
+    long long count = 0;
+  };
+  std::optional<Steps> steps;       // range or seeds
   std::string place;  // "file:line:col" of its table, for messages
+
+  long long count() const { return steps ? steps->count : static_cast<long long>(values.size()); }
+  /// Value k (0 <= k < count()) as override text.
+  std::string value(long long k) const;
 };
 
 /// One [[plot]]: column y against column x, one series per value of `series`.
 struct PlotSpec {
   std::string x, y, series, file, title, place;
+  std::string file_place;  // "file:line:col" of `file`
 };
 
 /// One [[share]]: how many runs have `column` above and/or below a bound.
@@ -52,6 +68,7 @@ struct SweepSpec {
 
   // [output]
   std::string table;  // CSV, relative to --out (default: <sweep file's stem>.csv)
+  std::string table_place;  // "file:line:col" of `table` (the file's own place for the default)
   std::vector<PlotSpec> plots;
   std::vector<ShareSpec> shares;
 };

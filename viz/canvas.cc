@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "file_write.h"
+
 namespace sixmat::viz {
 
 Canvas::Canvas(int width, int height) : width_(width), height_(height) {
@@ -28,13 +30,25 @@ Canvas::~Canvas() {
   cairo_surface_destroy(surface_);
 }
 
-void Canvas::write_png(const std::filesystem::path& file) const {
+std::string Canvas::png() const {
   cairo_surface_flush(surface_);
-  const cairo_status_t st = cairo_surface_write_to_png(surface_, file.c_str());
+  std::string bytes;
+  const cairo_status_t st = cairo_surface_write_to_png_stream(
+      surface_,
+      [](void* to, const unsigned char* data, unsigned int size) {
+        static_cast<std::string*>(to)->append(reinterpret_cast<const char*>(data), size);
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &bytes);
   if (st != CAIRO_STATUS_SUCCESS) {
-    throw std::runtime_error(file.string() +
-                             ": cannot write the picture: " + cairo_status_to_string(st));
+    throw std::runtime_error(std::string("cannot encode the picture: ") + cairo_status_to_string(st));
   }
+  return bytes;
+}
+
+void Canvas::write_png(const std::filesystem::path& file) const {
+  const std::string bytes = png();
+  write_file_durably(file, bytes);
 }
 
 void Canvas::set_colour(Rgb c, double alpha) const {

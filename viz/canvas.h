@@ -28,7 +28,11 @@ class Canvas {
   int height() const { return height_; }
 
   /// Writes the image as PNG; throws std::runtime_error naming the file on failure.
+  /// Writes the picture as PNG (support/file_write.h: atomically, never
+  /// through a link nor over a special file).
   void write_png(const std::filesystem::path& file) const;
+  /// The picture as PNG bytes.
+  std::string png() const;
 
   void set_colour(Rgb c, double alpha = 1.0) const;
   /// Draws `text` so that (x, y) is its anchor: h along the line, v across it

@@ -10,6 +10,7 @@
 
 #include "annotations.h"
 #include "canvas.h"
+#include "file_write.h"
 #include "palette.h"
 
 namespace sixmat::viz {
@@ -148,6 +149,10 @@ std::vector<double> log_ticks(double lo, double hi) {
 
 void write_line_plot(const LinePlot& plot, const std::filesystem::path& file, int width,
                      int height) {
+  write_file_durably(file, line_plot_png(plot, width, height));
+}
+
+std::string line_plot_png(const LinePlot& plot, int width, int height) {
   Axis xa{plot.log_x, {}}, ya{plot.log_y, {}};
   for (const Series& s : plot.series) {
     for (std::size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
@@ -401,7 +406,7 @@ void write_line_plot(const LinePlot& plot, const std::filesystem::path& file, in
       canvas.text(plot.highlight_name, text_x, cy, 0.9 * fs, kInk, Align::Start, Align::Centre);
     }
   }
-  canvas.write_png(file);
+  return canvas.png();
 }
 
 }  // namespace sixmat::viz

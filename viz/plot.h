@@ -56,5 +56,8 @@ std::vector<double> log_ticks(double lo, double hi);
 /// finite point, std::runtime_error naming the file when it cannot be written.
 void write_line_plot(const LinePlot& plot, const std::filesystem::path& file, int width = 1000,
                      int height = 600);
+/// The same plot as PNG bytes, for a writer that places them itself (under an
+/// output folder).
+std::string line_plot_png(const LinePlot& plot, int width = 1000, int height = 600);
 
 }  // namespace sixmat::viz

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cstring>
 
+#include "bounded_read.h"
+
 namespace sixmat::viz {
 
 namespace {
@@ -60,7 +62,21 @@ std::vector<std::pair<std::string, std::string>> parse_comment_line(const std::s
   return out;
 }
 
-XyzReader::XyzReader(const std::filesystem::path& file) : file_(file), in_(file) {
+namespace {
+
+// Checked before the stream opens it: a FIFO or a device would block or never end.
+std::uint64_t trajectory_size(const std::filesystem::path& file) {
+  try {
+    return regular_file_size(file, "the trajectory");
+  } catch (const FileReadError& e) {
+    throw XyzError(e.what());
+  }
+}
+
+}  // namespace
+
+XyzReader::XyzReader(const std::filesystem::path& file, bool follow_terrain_file)
+    : file_(file), bytes_(trajectory_size(file)), follow_terrain_file_(follow_terrain_file), in_(file) {
   if (!in_) throw XyzError(file.string() + ": cannot read trajectory: " + std::strerror(errno));
 }
 
@@ -145,7 +161,7 @@ void XyzReader::load_terrain_file(const std::string& name) {
                        file_.string() + ":" + std::to_string(line_number_) + "); no terrain drawn";
     return;
   }
-  XyzReader sub(path);
+  XyzReader sub(path, false);
   XyzFrame first;
   if (!sub.next(first) || sub.terrain().size() == 0) {
     terrain_warning_ = path.string() + ": holds no terrain rows; no terrain drawn";
@@ -186,11 +202,18 @@ bool XyzReader::next(XyzFrame& frame) {
       frame.step = s;
     } else if (key == "time") {
       if (!parse_double(value, frame.time)) fail("time='" + value + "' is not a number");
-    } else if (key == "terrain_file" && !terrain_seen_ && terrain_warning_.empty()) {
+    } else if (key == "terrain_file" && follow_terrain_file_ && !terrain_seen_ && terrain_warning_.empty()) {
       load_terrain_file(value);
     }
   }
 
+  // Counted before allocating: each row has cols.count fields of at least
+  // one character and a separator, so a count beyond the file's bytes is a
+  // lie (3e8 would ask for gigabytes before a row is read).
+  if (static_cast<unsigned long long>(count) > bytes_ / (2 * static_cast<std::uint64_t>(cols.count))) {
+    fail("frame " + std::to_string(frames_) + " (line " + std::to_string(count_line) + ") claims " +
+         std::to_string(count) + " particle rows; the file has only " + std::to_string(bytes_) + " bytes");
+  }
   const bool keep_terrain = !terrain_seen_;
   std::vector<double> tp;  // terrain positions of this frame, when kept
   std::vector<int> tspecies;
@@ -249,6 +272,7 @@ bool XyzReader::next(XyzFrame& frame) {
 }
 
 int XyzReader::count_frames(const std::filesystem::path& file) {
+  trajectory_size(file);
   std::ifstream in(file);
   if (!in) throw XyzError(file.string() + ": cannot read trajectory: " + std::strerror(errno));
   std::string line;

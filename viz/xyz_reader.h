@@ -58,8 +58,11 @@ struct XyzTerrain {
 
 class XyzReader {
  public:
-  /// Opens `file`; throws XyzError naming it when it cannot be read.
-  explicit XyzReader(const std::filesystem::path& file);
+  /// Opens `file`; throws XyzError naming it when it cannot be read or is
+  /// no regular file (a FIFO is refused, not waited on). A reader of a
+  /// terrain file (`follow_terrain_file` false) takes no terrain_file= of
+  /// its own, so a file that names itself is read once.
+  explicit XyzReader(const std::filesystem::path& file, bool follow_terrain_file = true);
 
   /// Reads the next frame into `frame`; false at the end of the file.
   /// Throws XyzError with file:line on a malformed or truncated frame.
@@ -95,6 +98,8 @@ class XyzReader {
   static int intern(Names& names, std::string_view name);
 
   std::filesystem::path file_;
+  std::uint64_t bytes_ = 0;  // the file's size when opened: no frame holds more rows than fit in it
+  bool follow_terrain_file_ = true;
   std::ifstream in_;
   std::string line_;
   long long line_number_ = 0;

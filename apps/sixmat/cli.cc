@@ -3,9 +3,11 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <stdexcept>
 
 #include "checkpoint_bytes.h"
+#include "thread_count.h"
 
 namespace sixmat::cli {
 
@@ -113,6 +115,14 @@ std::optional<long long> Args::integer(const std::string& name, long long lo, lo
                      std::to_string(hi) + ", not '" + *v + "'"};
   }
   return x;
+}
+
+std::optional<int> Args::threads() const {
+  const auto k = integer("threads", std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max());
+  if (!k) return std::nullopt;
+  const std::string problem = thread_count_problem(*k);
+  if (!problem.empty()) throw UsageError{"--threads: " + problem};
+  return static_cast<int>(*k);
 }
 
 fs::path output_path(const fs::path& out_dir, const std::string& requested, bool allow_any) {

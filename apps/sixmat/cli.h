@@ -8,11 +8,13 @@
 #include <utility>
 #include <vector>
 
+#include "exit_codes.h"
 #include "sixmat/world_limits.h"
 
 namespace sixmat::cli {
 
-enum Exit : int { kOk = 0, kRuntimeFailure = 1, kBadInput = 2, kInterrupted = 130 };
+// The statuses of support/exit_codes.h, which maps failures to them.
+enum Exit : int { kOk = kExitOk, kRuntimeFailure = kExitRuntimeFailure, kBadInput = kExitBadInput, kInterrupted = kExitInterrupted };
 
 /// Thrown for bad command-line use; main prints it with the usage hint (exit 2).
 struct UsageError {
@@ -40,6 +42,8 @@ class Args {
   std::vector<std::pair<std::string, std::string>> overrides() const;
   /// A whole number in [lo, hi] or a UsageError naming the option.
   std::optional<long long> integer(const std::string& name, long long lo, long long hi) const;
+  /// --threads, checked as every door checks a thread count (support/thread_count.h).
+  std::optional<int> threads() const;
 
  private:
   std::multimap<std::string, std::string> values_;

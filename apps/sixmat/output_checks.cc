@@ -1,5 +1,6 @@
 #include "output_checks.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace sixmat::cli {
@@ -54,6 +55,12 @@ void check_user_file(const fs::path& file, const std::string& what) {
                           " is not writable");
   }
   if (fs::is_directory(file, ec)) throw OutputPathError(file.string() + ": the " + what + " names a folder, not a file");
+  // A FIFO, a device node or a link there is neither written through nor replaced (support/file_write.h).
+  const std::string kind = special_file_kind(AT_FDCWD, file.string());
+  if (!kind.empty()) {
+    throw OutputPathError(file.string() + ": the " + what + " is " + kind +
+                          ", not a regular file; it is neither written nor replaced");
+  }
   if (file.filename().native().size() > 255) {
     throw OutputPathError(file.string() + ": the " + what + "'s name is longer than 255 bytes");
   }

@@ -364,9 +364,9 @@ int render_command(const std::vector<std::string>& argv) {
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "sixmat: error: %s\n", e.what());
     return kBadInput;
-  } catch (const std::runtime_error& e) {
+  } catch (const std::runtime_error& e) {  // OutputPathError (a link or FIFO where a picture goes): 2
     std::fprintf(stderr, "sixmat: error: %s\n", e.what());
-    return kRuntimeFailure;
+    return exit_code_of(e);
   }
 }
 

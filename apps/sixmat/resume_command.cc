@@ -73,7 +73,7 @@ int resume_command(const std::vector<std::string>& argv) {
   const auto steps_opt = args.integer("steps", 0, kMaxSteps);
   const auto more_opt = args.integer("more-steps", 0, kMaxSteps);
   if (steps_opt && more_opt) throw UsageError{"give --steps (the step to end at) or --more-steps, not both"};
-  const auto threads_opt = args.integer("threads", 0, kMaxThreads);
+  const auto threads_opt = args.threads();
   const auto every_opt = args.integer("checkpoint-every", 1, kMaxSteps);
 
   std::optional<Simulation> sim;
@@ -143,7 +143,7 @@ int resume_command(const std::vector<std::string>& argv) {
   // Further checkpoints replace the one resumed.
   plan.checkpoint_file = args.value("checkpoint").value_or(name);
   plan.checkpoint_every = every_opt.value_or(resume.outputs.checkpoint_every);
-  if (threads_opt) sim->set_threads(static_cast<int>(*threads_opt));
+  if (threads_opt) sim->set_threads(*threads_opt);
   return run_world(*sim, plan, &resume);
 }
 

@@ -55,7 +55,7 @@ int run_command(const std::vector<std::string>& argv) {
   plan.per_entity = args.flag("per-entity");
   plan.allow_any_path = args.flag("allow-any-path");
   const auto steps_opt = args.integer("steps", 0, kMaxSteps);
-  const auto threads_opt = args.integer("threads", 0, kMaxThreads);
+  const auto threads_opt = args.threads();
   plan.out_dir = args.value("out").value_or(".");
   if (auto d = args.value("dump-state")) plan.dump_file = *d;  // the user's own path, as given
   if (auto c = args.value("checkpoint")) plan.checkpoint_file = *c;  // likewise
@@ -77,7 +77,7 @@ int run_command(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "sixmat: error: %s\n", e.what());
     return kRuntimeFailure;
   }
-  if (threads_opt) sim->set_threads(static_cast<int>(*threads_opt));
+  if (threads_opt) sim->set_threads(*threads_opt);
   plan.target_step = steps_opt.value_or(sim->planned_steps());
   return run_world(*sim, plan, nullptr);
 }

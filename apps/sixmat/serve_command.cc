@@ -83,7 +83,7 @@ int serve_command(const std::vector<std::string>& argv) {
   try {
     sim.emplace(load_world(args, file));
     pause_default = sim->planned_steps();
-    if (auto t = args.integer("threads", 0, 1024)) sim->set_threads(static_cast<int>(*t));
+    if (auto t = args.threads()) sim->set_threads(*t);
     if (sim->auto_method()) {
       const std::string report = sim->choose_method(steps.value_or(sim->planned_steps()));
       std::fprintf(stderr, "%s\n", report.c_str());

@@ -6,6 +6,9 @@
 #include <thread>
 
 #include "cli.h"
+#include "exit_codes.h"
+#include "output_folder.h"
+#include "run_lock.h"
 #include "interrupt.h"
 #include "plural.h"
 #include "sweep_mpi.h"
@@ -86,6 +89,24 @@ void check_columns(const sweep::SweepSpec& spec, const sweep::Table& table) {
   if (!errors.empty()) throw InputError(errors);
 }
 
+// The table's and the plots' names, before any run: each under --out
+// (unless --allow-any-path) and writable there, or an error at its
+// file:line:col.
+void check_output_names(const sweep::SweepSpec& spec, const OutputFolder& folder, bool allow_any) {
+  std::vector<std::string> errors;
+  auto check = [&](const std::string& name, const std::string& at) {
+    try {
+      (void)output_path(folder.path(), name, allow_any);
+      folder.check_writable(name);
+    } catch (const std::exception& e) {  // std::invalid_argument, OutputPathError
+      errors.push_back(at + ": " + e.what());
+    }
+  };
+  check(spec.table, spec.table_place);
+  for (const sweep::PlotSpec& p : spec.plots) check(p.file, p.file_place);
+  if (!errors.empty()) throw InputError(errors);
+}
+
 // The world of run 0 gives the columns; when it does not load, the base world.
 std::vector<std::string> probe_columns(const sweep::RunSetup& setup, int& threads) {
   auto columns = [&](const Simulation& sim) {
@@ -114,15 +135,20 @@ struct Plan {
 int sweep_root(Plan& plan, const Args& args, const std::function<long long(const sweep::Hooks&)>& run) {
   const sweep::SweepSpec& spec = plan.spec;
   const bool quiet = args.flag("quiet"), allow_any = args.flag("allow-any-path");
+  // The sweep's folder is a run's: one sweep or run at a time writes in it.
+  const OutputFolder folder(args.value("out").value_or("."), allow_any);
+  const RunLock lock(folder.fd(), ".sixmat.lock", "the output folder " + folder.path().string(),
+                     lock_holder("sixmat sweep", spec.file));
+  check_output_names(spec, folder, allow_any);
+  std::unique_ptr<OutputFolder> dumps;
+  if (args.value("dump-dir")) dumps = std::make_unique<OutputFolder>(*args.value("dump-dir"), allow_any);
   int threads = spec.threads;
   std::vector<std::string> recorded = probe_columns(plan.setup, threads);
   const sweep::Table table(spec, recorded);
   check_columns(spec, table);
   plan.setup.threads = std::max(1, threads);
   plan.workers = std::max(1, plan.jobs / plan.setup.threads);
-  const fs::path out_dir = args.value("out").value_or(".");
-  SweepOutputs outputs(table, output_path(out_dir, spec.table, allow_any),
-                       args.value("dump-dir") ? fs::path(*args.value("dump-dir")) : fs::path(), plan.total, !quiet);
+  SweepOutputs outputs(table, folder, spec.table, dumps.get(), plan.total, !quiet);
   install_interrupt_handlers();
   sweep::Hooks hooks;
   hooks.stop = [] { return interrupt_requested(); };
@@ -135,9 +161,8 @@ int sweep_root(Plan& plan, const Args& args, const std::function<long long(const
   int status = interrupted ? kInterrupted : kOk;
   for (const sweep::PlotSpec& p : spec.plots) {
     try {
-      const fs::path file = output_path(out_dir, p.file, allow_any);
-      write_sweep_plot(p, table, rows, file);
-      wrote.push_back(file.string());
+      write_sweep_plot(p, table, rows, folder);
+      wrote.push_back(folder.join(p.file).string());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "sixmat: error: %s\n", e.what());
       if (status == kOk) status = kRuntimeFailure;
@@ -196,10 +221,10 @@ int sweep_command(const std::vector<std::string>& argv) {
   auto fail = [](const std::exception& e) {
     if (auto* ie = dynamic_cast<const InputError*>(&e)) {
       for (const std::string& line : ie->messages()) std::fprintf(stderr, "sixmat: error: %s\n", line.c_str());
-      return static_cast<int>(kBadInput);
+    } else {
+      std::fprintf(stderr, "sixmat: error: %s\n", e.what());
     }
-    std::fprintf(stderr, "sixmat: error: %s\n", e.what());
-    return static_cast<int>(kRuntimeFailure);
+    return exit_code_of(e);
   };
   const int ranks = sweep::launched_ranks();
 #if SIXMAT_HAVE_MPI

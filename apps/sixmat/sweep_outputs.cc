@@ -12,16 +12,16 @@ namespace sixmat::cli {
 
 namespace fs = std::filesystem;
 
-SweepOutputs::SweepOutputs(const sweep::Table& table, fs::path table_file, fs::path dump_dir, long long total,
-                           bool progress)
-    : table_(table), table_file_(std::move(table_file)), dump_dir_(std::move(dump_dir)), total_(total),
+SweepOutputs::SweepOutputs(const sweep::Table& table, const OutputFolder& out, const std::string& table_name,
+                           const OutputFolder* dumps, long long total, bool progress)
+    : table_(table), table_file_(out.join(table_name)), dumps_(dumps), total_(total),
       progress_(progress && ::isatty(STDERR_FILENO)) {
-  std::error_code ec;
-  if (table_file_.has_parent_path()) fs::create_directories(table_file_.parent_path(), ec);
-  if (!dump_dir_.empty()) fs::create_directories(dump_dir_, ec);
-  if (ec) throw std::runtime_error(dump_dir_.string() + ": cannot create the folder: " + ec.message());
-  out_ = std::fopen(table_file_.c_str(), "wb");
-  if (!out_) throw std::runtime_error(table_file_.string() + ": cannot write the table");
+  const int fd = out.open_for_writing(table_name, false);
+  out_ = ::fdopen(fd, "wb");
+  if (!out_) {
+    ::close(fd);
+    throw std::runtime_error(table_file_.string() + ": cannot write the table");
+  }
   const std::string header = table_.header();
   std::fwrite(header.data(), 1, header.size(), out_);
   std::fflush(out_);
@@ -31,17 +31,19 @@ SweepOutputs::~SweepOutputs() {
   if (out_) std::fclose(out_);
 }
 
-fs::path SweepOutputs::dump_file(long long index) const {
+std::string SweepOutputs::dump_name(long long index) const {
   const int width = static_cast<int>(std::to_string(std::max<long long>(total_ - 1, 0)).size());
   std::string k = std::to_string(index);
   if (static_cast<int>(k.size()) < width) k.insert(0, static_cast<std::size_t>(width) - k.size(), '0');
-  return dump_dir_ / ("run_" + k + ".csv");
+  return "run_" + k + ".csv";
 }
+
+fs::path SweepOutputs::dump_file(long long index) const { return dumps_ ? dumps_->join(dump_name(index)) : fs::path(); }
 
 void SweepOutputs::put(sweep::RunResult r) {
   ++resolved_;
-  if (!dump_dir_.empty() && !r.dump.empty()) {
-    write_file_atomically(dump_file(r.index), r.dump);  // as `sixmat run --dump-state` writes it
+  if (dumps_ && !r.dump.empty()) {
+    dumps_->write_file(dump_name(r.index), r.dump);  // as `sixmat run --dump-state` writes it
   }
   r.dump.clear();
   pending_.emplace(r.index, std::move(r));

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "output_folder.h"
 #include "run_result.h"
 #include "sweep_table.h"
 
@@ -17,10 +18,13 @@ namespace sixmat::cli {
 
 class SweepOutputs {
  public:
-  /// Writes the header to `table_file` at once. Throws std::runtime_error
-  /// when the file or the dump folder cannot be made.
-  SweepOutputs(const sweep::Table& table, std::filesystem::path table_file, std::filesystem::path dump_dir,
-               long long total, bool progress);
+  /// Writes the header to `table_name` under `out` at once; the dumps go
+  /// under `dumps` (none: no dumps). Both folders are written as a run
+  /// writes its outputs (support/output_folder.h): no link followed, no
+  /// special file replaced. Throws OutputPathError when the table cannot be
+  /// made.
+  SweepOutputs(const sweep::Table& table, const OutputFolder& out, const std::string& table_name,
+               const OutputFolder* dumps, long long total, bool progress);
   ~SweepOutputs();
   SweepOutputs(const SweepOutputs&) = delete;
   SweepOutputs& operator=(const SweepOutputs&) = delete;
@@ -39,11 +43,13 @@ class SweepOutputs {
   const std::filesystem::path& table_file() const { return table_file_; }
   /// The dump file of run `index`: run_<index>.csv, zero-padded to the last run's digits.
   std::filesystem::path dump_file(long long index) const;
+  std::string dump_name(long long index) const;
 
  private:
   void flush();
   const sweep::Table& table_;
-  std::filesystem::path table_file_, dump_dir_;
+  std::filesystem::path table_file_;
+  const OutputFolder* dumps_;
   long long total_;
   bool progress_;
   std::FILE* out_ = nullptr;

@@ -10,7 +10,8 @@
 namespace sixmat::cli {
 
 void write_sweep_plot(const sweep::PlotSpec& p, const sweep::Table& table, const std::vector<sweep::RunResult>& rows,
-                      const std::filesystem::path& file) {
+                      const OutputFolder& folder) {
+  const std::filesystem::path file = folder.join(p.file);
   // Series in order of first appearance, each sorted by x.
   std::vector<std::string> order;
   std::map<std::string, std::vector<std::pair<double, double>>> points;
@@ -41,7 +42,7 @@ void write_sweep_plot(const sweep::PlotSpec& p, const sweep::Table& table, const
     plot.series.push_back(std::move(series));
   }
   try {
-    viz::write_line_plot(plot, file);
+    folder.write_file(p.file, viz::line_plot_png(plot));
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(file.string() + ": " + e.what());
   }

@@ -99,7 +99,7 @@ void report(const fs::path& out, const viewer::ViewerData& d, bool quiet) {
 
 int view_world(const Args& args, const std::string& file, const fs::path& out, bool quiet) {
   Simulation sim = load_world(args, file);
-  if (auto t = args.integer("threads", 0, 1024)) sim.set_threads(static_cast<int>(*t));
+  if (auto t = args.threads()) sim.set_threads(*t);
   const long long steps = args.integer("steps", 0, kMaxSteps).value_or(sim.planned_steps());
   const long long every = args.integer("every", 1, kMaxSteps).value_or(sim.outputs().every);
   if (sim.auto_method()) {
@@ -188,9 +188,9 @@ int view_command(const std::vector<std::string>& argv) {
   } catch (const SimulationError& e) {
     std::fprintf(stderr, "sixmat: runtime failure: %s\n", e.what());
     return kRuntimeFailure;
-  } catch (const std::runtime_error& e) {
+  } catch (const std::runtime_error& e) {  // OutputPathError (a link or FIFO where the page goes): 2
     std::fprintf(stderr, "sixmat: error: %s\n", e.what());
-    return kRuntimeFailure;
+    return exit_code_of(e);
   }
 }
 

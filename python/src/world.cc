@@ -10,6 +10,7 @@
 
 #include "errors.h"
 #include "python_factory.h"
+#include "thread_count.h"
 #include "views.h"
 
 namespace sixmat::python {
@@ -180,7 +181,7 @@ std::unique_ptr<PyWorld> open_world(const std::function<Simulation(const LoadOpt
       options.set.emplace_back(py::str(pair[0]), toml_value(pair[1]).cast<std::string>());
     }
   }
-  if (!threads.is_none()) options.threads = threads.cast<int>();
+  if (!threads.is_none()) options.threads = checked_thread_count(threads.cast<long long>(), "World.load(threads=...)");
   options.plugin_path = paths_of(plugin_path);
   auto link = std::make_shared<WorldLink>();
   options.entities = python_factories(entities, link);

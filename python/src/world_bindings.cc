@@ -5,6 +5,7 @@
 #include "entity_handle.h"
 #include "errors.h"
 #include "terrain_view.h"
+#include "thread_count.h"
 #include "views.h"
 #include "world.h"
 
@@ -115,7 +116,11 @@ step share memory. Views keep the world's memory alive, even after close().
       .def_property_readonly("particles", [](PyWorld& w) { return w.sim().particles(); }, "N")
       .def_property_readonly("moving", [](PyWorld& w) { return w.sim().moving(); }, "the entities' particles")
       .def_property("threads", [](PyWorld& w) { return w.sim().threads(); },
-                    [](PyWorld& w, int k) { w.sim().set_threads(k); }, "threads (0 sets automatic); results do not depend on it")
+                    [](PyWorld& w, long long k) {
+                      // Not while a step on another thread runs on the pool being replaced.
+                      w.require_idle("w.threads = " + std::to_string(k));
+                      w.sim().set_threads(checked_thread_count(k, "w.threads"));
+                    }, "threads (0 sets automatic); results do not depend on it")
       .def_property_readonly("file", [](PyWorld& w) { return w.sim().file(); })
       .def_property_readonly("text", [](PyWorld& w) { return w.sim().text(); }, "the effective world file")
       .def_property_readonly("entities", [](const py::object& self) {

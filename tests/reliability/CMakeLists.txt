@@ -58,6 +58,7 @@ sixmat_reliability_test(resume_from_anywhere resume_anywhere_test.sh TIMEOUT 300
 sixmat_reliability_test(resume_finished_run resume_finished_test.sh)
 sixmat_reliability_test(thread_limits threads_test.sh)
 sixmat_reliability_test(bounded_reads bounded_reads_test.sh)
+sixmat_reliability_test(file_floor file_floor_test.sh)
 sixmat_reliability_test(double_signal_threads double_signal_test.sh TIMEOUT 300)
 sixmat_reliability_test(output_clashes_and_locks output_clashes_test.sh)
 sixmat_reliability_test(resume_trailing_slash trailing_slash_test.sh TIMEOUT 300)

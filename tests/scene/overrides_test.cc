@@ -161,6 +161,12 @@ TEST(OverrideErrors, BadPaths) {
                  "--set entity.roller.position.x=1: 'position' is an array: address its elements by index (0 to 2)");
 }
 
+// An empty key (Python's set={"": 1}, a sweep's set = { "" = 1 }) is refused, not read past its end.
+TEST(OverrideErrors, EmptyKeyIsRefused) {
+  expect_message(kTwoEntities, {{"", "1"}}, "--set =1: the key is empty");
+  expect_message(kTwoEntities, {{".", "1"}}, "--set .=1: a key path has no empty parts");
+}
+
 TEST(OverrideErrors, MalformedValue) {
   expect_message(kTwoEntities, {{"entity.roller.position", "[1, 2"}},
                  "--set entity.roller.position=[1, 2: malformed TOML value");

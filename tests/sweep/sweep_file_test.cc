@@ -32,6 +32,12 @@ void expect_error(const std::string& text, const std::string& expected) {
   EXPECT_NE(got.find(expected), std::string::npos) << "expected: " << expected << "\n got: " << got;
 }
 
+std::vector<std::string> all_values(const Vary& v) {
+  std::vector<std::string> out;
+  for (long long k = 0; k < v.count(); ++k) out.push_back(v.value(k));
+  return out;
+}
+
 TEST(SweepFile, EveryKey) {
   const SweepSpec s = read(R"(
 [sweep]
@@ -77,7 +83,7 @@ above = 0.5
   EXPECT_EQ(s.set, (Overrides{{"output.trajectory", "\"\""}, {"entity.a.position", "[1, 2.5, 3]"}}));
   ASSERT_EQ(s.vary.size(), 2u);
   EXPECT_EQ(s.vary[0].values, (std::vector<std::string>{"0.01", "0.02"}));
-  EXPECT_EQ(s.vary[1].values, (std::vector<std::string>{"1", "2"}));
+  EXPECT_EQ(all_values(s.vary[1]), (std::vector<std::string>{"1", "2"}));
   EXPECT_FALSE(s.progress);
   EXPECT_FALSE(s.metrics);
   EXPECT_FALSE(s.wall_time);
@@ -116,9 +122,9 @@ range = [10, 30, 10]
 key = "entity.a.yaw"
 range = [5.0, -5.0, -2.5]
 )");
-  EXPECT_EQ(s.vary[0].values, (std::vector<std::string>{"0.005", "0.01", "0.015", "0.02", "0.025", "0.03"}));
-  EXPECT_EQ(s.vary[1].values, (std::vector<std::string>{"10", "20", "30"}));
-  EXPECT_EQ(s.vary[2].values, (std::vector<std::string>{"5.0", "2.5", "0.0", "-2.5", "-5.0"}));
+  EXPECT_EQ(all_values(s.vary[0]), (std::vector<std::string>{"0.005", "0.01", "0.015", "0.02", "0.025", "0.03"}));
+  EXPECT_EQ(all_values(s.vary[1]), (std::vector<std::string>{"10", "20", "30"}));
+  EXPECT_EQ(all_values(s.vary[2]), (std::vector<std::string>{"5.0", "2.5", "0.0", "-2.5", "-5.0"}));
 }
 
 TEST(SweepFile, ProductOrderTheLastChangesFastest) {
@@ -186,6 +192,33 @@ TEST(SweepFile, TooManyRunsInAProduct) {
   expect_error("[sweep]\nworld = \"w\"\n[[vary]]\nkey = \"entity.a.yaw\"\nseeds = 10000\n[[vary]]\nkey = "
                "\"entity.b.yaw\"\nseeds = 10000\n",
                "the sweep makes more than 10000000 runs");
+}
+
+// Long lists are counted, never made, before the run limit is checked: five
+// lists of 10^7 seeds (5 x 10^7 values, gigabytes as text) are refused at
+// once, and the limit's own lists cost nothing until a run asks.
+TEST(SweepFile, ListsAreCountedBeforeTheyAreMade) {
+  std::string text = "[sweep]\nworld = \"w\"\n";
+  for (int k = 0; k < 5; ++k) text += "[[vary]]\nkey = \"entity.e" + std::to_string(k) + ".seed\"\nseeds = 10000000\n";
+  expect_error(text, "the sweep makes more than 10000000 runs");
+  const SweepSpec s = read("[sweep]\nworld = \"w\"\ncombine = \"zip\"\n[[vary]]\nkey = \"entity.a.seed\"\nseeds = 10000000\n"
+                           "[[vary]]\nkey = \"entity.a.yaw\"\nrange = [0, 9999999, 1]\n");
+  EXPECT_EQ(run_count(s), 10'000'000);
+  EXPECT_TRUE(s.vary[0].values.empty());
+  EXPECT_EQ(run_values(s, 9'999'999), (std::vector<std::string>{"10000000", "9999999"}));
+}
+
+// [sweep] set takes world keys only: an empty key is an error at its place, not a crash of every run.
+TEST(SweepFile, SetKeysArePathsIntoTheWorld) {
+  expect_error("[sweep]\nworld = \"w\"\nset = { \"\" = 1 }\n", "s.toml:3:9: 'set' keys are paths into the world");
+  expect_error("[sweep]\nworld = \"w\"\nset = { steps = 1 }\n", "s.toml:3:9: 'set' keys are paths into the world");
+}
+
+// The threads of each run: the one check of every door (0 to 256, 0 automatic).
+TEST(SweepFile, ThreadsInTheCommonRange) {
+  expect_error("[sweep]\nworld = \"w\"\nthreads = 1000\n", "s.toml:3:11: threads = 1000 is out of range (0 to 256");
+  expect_error("[sweep]\nworld = \"w\"\nthreads = -1\n", "s.toml:3:11: threads = -1 is out of range");
+  EXPECT_EQ(read("[sweep]\nworld = \"w\"\nthreads = 256\n").threads, 256);
 }
 
 TEST(TomlText, ValuesWrittenBackAsTheyRead) {

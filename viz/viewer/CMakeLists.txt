@@ -45,3 +45,4 @@ add_custom_command(
 add_library(sixmat_viewer STATIC viewer_page.cc live_protocol.cc ${assets_cc})
 add_library(sixmat::viewer ALIAS sixmat_viewer)
 target_include_directories(sixmat_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sixmat_viewer PUBLIC sixmat_support)

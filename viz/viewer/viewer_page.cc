@@ -1,5 +1,7 @@
 #include "viewer_page.h"
 
+#include "file_write.h"
+
 #include <unistd.h>
 
 #include <bit>
@@ -357,29 +359,9 @@ std::string viewer_page(const ViewerData& data) {
 }
 
 void write_viewer_page(const ViewerData& data, const std::filesystem::path& file) {
-  const std::string page = viewer_page(data);
-  std::filesystem::path tmp = file;
-  tmp += ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw std::runtime_error(file.string() +
-                               ": cannot write the viewer page: " + std::strerror(errno));
-    out.write(page.data(), static_cast<std::streamsize>(page.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error(file.string() +
-                               ": cannot write the viewer page: " + std::strerror(errno));
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, file, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(file.string() + ": cannot write the viewer page: " + ec.message());
-  }
+  // Atomic, through an unguessable O_EXCL temporary; a link, FIFO or device
+  // node where the page goes is refused, never replaced (support/file_write.h).
+  write_file_durably(file, viewer_page(data));
 }
 
 std::string_view three_js_revision() { return assets::three_revision(); }
