@@ -67,22 +67,45 @@ def pause_clears_queued_steps(sixmat, world):
     try:
         ws = webtools.WebSocket("127.0.0.1", port)
         ws.send_text("pause")
-        for _ in range(20):
-            ws.send_text("step 10000")  # 200,000 steps queued: many seconds of work
-        time.sleep(0.3)
+        for _ in range(1000):
+            ws.send_text("step 1000")  # 10^6 steps queued (the most): many seconds of work
+        time.sleep(0.5)
         ws.send_text("pause")
         first = latest_step(ws, 1.0)
-        ws.send_text("speed 200")  # a status now tells the step
+        ws.send_text("speed 200")  # a status now tells the step (and steps none: paused)
         second = latest_step(ws, 1.0)
-        check(first is not None and second == first and second < 200000,
+        check(first is not None and 0 < first < 1000000 and second == first,
               f"pause stops the steps queued by step N (step {first}, then {second})")
         ws.close()
     finally:
         stop(proc)
 
 
-def slow_pages_lose_their_sockets(sixmat, world):
-    proc, port = webtools.start_serve(sixmat, world, ["--threads", "1", "--speed", "0"], log_file=subprocess.DEVNULL)
+CROWD = """[simulation]
+time_step = 0.01
+steps = 1000000
+threads = 1
+
+[[entity]]
+name = "worm"
+plugin = "inchworm"
+replicate = { count = [10, 1, 10], offset = [40.0, 0.0, 25.0] }
+
+[[terrain]]
+plugin = "terrain"
+shape = "flat"
+size = [420, 270]
+origin = [-10.0, -20.0]
+"""
+
+
+def slow_pages_lose_their_sockets(sixmat, folder):
+    # 6,200 moving particles: frames of 74 KB fill a page's socket buffers within a second or two.
+    world = os.path.join(folder, "crowd.toml")
+    with open(world, "w") as f:
+        f.write(CROWD)
+    log = open(os.path.join(os.environ.get("TMPDIR", "/tmp"), f"sixmat_serve_slow_{os.getpid()}.log"), "w+")
+    proc, port = webtools.start_serve(sixmat, world, ["--threads", "1", "--speed", "max"], log_file=log)
     try:
         base = sockets_of(proc.pid)
         slow = []
@@ -95,10 +118,10 @@ def slow_pages_lose_their_sockets(sixmat, world):
             slow.append(s)
         driver = webtools.WebSocket("127.0.0.1", port)
         for _ in range(150):  # each command's status goes to every page: the slow ones' queues overflow
-            driver.send_text("speed 0")
+            driver.send_text("speed max")
             time.sleep(0.01)
         held = sockets_of(proc.pid) - base
-        deadline = time.monotonic() + 15
+        deadline = time.monotonic() + 30
         while time.monotonic() < deadline and sockets_of(proc.pid) - base > 1:
             time.sleep(0.25)
         left = sockets_of(proc.pid) - base
@@ -142,9 +165,10 @@ def main():
     ap.add_argument("--sixmat", required=True)
     ap.add_argument("--source", required=True)
     args = ap.parse_args()
+    # The Inchworm walks on for as long as it is stepped (the Roller leaves its road).
+    pause_clears_queued_steps(args.sixmat, os.path.join(args.source, "worlds", "inchworm_flat.toml"))
     world = os.path.join(args.source, "worlds", "roller_flat.toml")
-    pause_clears_queued_steps(args.sixmat, world)
-    slow_pages_lose_their_sockets(args.sixmat, world)
+    slow_pages_lose_their_sockets(args.sixmat, os.environ.get("TMPDIR", "/tmp"))
     accept_backs_off_at_the_descriptor_limit(args.sixmat, world)
     if failures:
         print(f"{len(failures)} failure(s)")
