@@ -6,6 +6,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "file_write.h"
 
 namespace sixmat {
 
@@ -95,21 +96,8 @@ void TrajectoryWriter::write_terrain_file(const Simulation& sim) {
                 static_cast<long long>(sim.step_count()), sim.step_count() * sim.time_step());
   text += line;
   append_rows(text, sim, sim.moving(), sim.particles());
-  std::FILE* f = std::fopen(terrain_file_.c_str(), "wb");
-  if (!f) {
-    throw std::runtime_error(terrain_file_.string() + ": cannot write the trajectory's terrain: " +
-                             std::strerror(errno));
-  }
-  try {
-    write_all(f, text, terrain_file_);
-  } catch (...) {
-    std::fclose(f);
-    throw;
-  }
-  if (std::fclose(f) != 0) {
-    throw std::runtime_error(terrain_file_.string() + ": writing the trajectory's terrain failed: " +
-                             std::strerror(errno));
-  }
+  // Whole and atomic, never through a link nor over a FIFO (support/file_write.h).
+  write_file_durably(terrain_file_, text);
   wrote_terrain_ = true;
 }
 

@@ -153,15 +153,6 @@ std::string override_source(const std::string& key, const std::string& value) {
   return std::string(kOverridePrefix) + shown(key) + "=" + shown(value);
 }
 
-std::pair<std::string, std::string> parse_override(const std::string& text) {
-  const std::size_t eq = text.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    throw InputError({std::string(kOverridePrefix) + shown(text) +
-                      ": expected KEY=VALUE (for example simulation.time_step=0.005)"});
-  }
-  return {text.substr(0, eq), text.substr(eq + 1)};
-}
-
 void apply_overrides(toml::table& root, const Overrides& overrides) {
   std::vector<std::string> errors;
   for (const auto& [key, value] : overrides) {

@@ -9,6 +9,8 @@
 
 #include <toml++/toml.h>
 
+#include "override_text.h"  // parse_override
+
 namespace sixmat {
 
 using Overrides = std::vector<std::pair<std::string, std::string>>;
@@ -27,8 +29,5 @@ void apply_overrides(toml::table& root, const Overrides& overrides);
 /// How messages name an override: "--set KEY=VALUE" (long parts cut;
 /// support/error_list.h's kOverridePrefix).
 std::string override_source(const std::string& key, const std::string& value);
-
-/// "KEY=VALUE" split at the first '='; throws InputError without one.
-std::pair<std::string, std::string> parse_override(const std::string& text);
 
 }  // namespace sixmat

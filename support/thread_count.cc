@@ -6,8 +6,8 @@ namespace sixmat {
 
 std::string thread_count_problem(long long threads) {
   if (threads >= 0 && threads <= kMaxThreads) return "";
-  return "threads = " + std::to_string(threads) + " is out of range (0 to " + std::to_string(kMaxThreads) +
-         "; 0: automatic)";
+  return "'threads' = " + std::to_string(threads) + " is out of range: it must be between 0 and " +
+         std::to_string(kMaxThreads) + " (0: automatic)";
 }
 
 int checked_thread_count(long long threads, const std::string& where) {

@@ -12,8 +12,8 @@
 namespace sixmat {
 
 /// Why `threads` is refused ("" when it is taken), in the words of the
-/// world file's own check: "threads = 1000 is out of range (0 to 256; 0:
-/// automatic)".
+/// world file's own check: "'threads' = 1000 is out of range: it must be
+/// between 0 and 256 (0: automatic)".
 std::string thread_count_problem(long long threads);
 
 /// `threads` as an int when taken; otherwise throws InputError

@@ -10,7 +10,7 @@
 #include "sixmat/errors.h"
 #include "sweep_spec.h"
 #include "thread_count.h"
-#include "toml_text.h"
+#include "override_text.h"
 
 namespace sixmat::sweep {
 

@@ -135,13 +135,9 @@ AnimationWriter::AnimationWriter(const fs::path& output, const AnimationOptions&
 void AnimationWriter::add(const Scene& scene, const Camera& camera, const RenderOptions& render) {
   if (frames_ >= kMaxAnimationFrames)
     throw std::runtime_error(output_.string() + ": more than " + std::to_string(kMaxAnimationFrames) + " frames");
-  const fs::path file = frame_file(dir_, frames_);
-  fs::path tmp = file;
-  tmp += ".tmp";
-  write_picture(scene, camera, tmp, render);
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) throw std::runtime_error(file.string() + ": cannot write the frame: " + ec.message());
+  // Atomic by itself (Canvas::write_png: an unguessable temporary, renamed),
+  // so a stopped run leaves whole frames only.
+  write_picture(scene, camera, frame_file(dir_, frames_), render);
   ++frames_;
 }
 

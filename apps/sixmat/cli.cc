@@ -120,8 +120,10 @@ std::optional<long long> Args::integer(const std::string& name, long long lo, lo
 std::optional<int> Args::threads() const {
   const auto k = integer("threads", std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max());
   if (!k) return std::nullopt;
-  const std::string problem = thread_count_problem(*k);
-  if (!problem.empty()) throw UsageError{"--threads: " + problem};
+  if (!thread_count_problem(*k).empty()) {  // in the words of every option's range
+    throw UsageError{"--threads must be a whole number from 0 to " + std::to_string(kMaxThreads) + ", not '" +
+                     *value("threads") + "'"};
+  }
   return static_cast<int>(*k);
 }
 

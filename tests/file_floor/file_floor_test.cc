@@ -127,7 +127,7 @@ TEST(ThreadCount, ZeroToTheLimitIsTakenTheRestRefused) {
     EXPECT_FALSE(thread_count_problem(k).empty()) << k;
     EXPECT_THROW(checked_thread_count(k, "--threads"), InputError) << k;
   }
-  EXPECT_EQ(thread_count_problem(-1), "threads = -1 is out of range (0 to 256; 0: automatic)");
+  EXPECT_EQ(thread_count_problem(-1), "'threads' = -1 is out of range: it must be between 0 and 256 (0: automatic)");
 }
 
 TEST(ExitCodes, BadInputIsTwoTheRestOne) {

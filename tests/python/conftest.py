@@ -33,3 +33,28 @@ def run_cli(*args, check=True):
         raise AssertionError(f"sixmat {' '.join(map(str, args))}: exit {proc.returncode}\n{proc.stderr}")
     return proc
 
+
+
+def waiting_class():
+    """An entity class of one particle whose react waits for the test (its
+    `entered` and `proceed` events): the world is mid-step meanwhile. A
+    fresh class, with fresh events, each call."""
+    import threading
+
+    import numpy as np
+
+    import sixmat
+
+    class Waiting(sixmat.PythonEntity):
+        particle_count = 1
+        entered, proceed = threading.Event(), threading.Event()
+
+        def initial_state(self):
+            return {"p0": [[20.0, 6.0, 20.0]], "d": 0.9}
+
+        def react(self, ctx):
+            Waiting.entered.set()
+            assert Waiting.proceed.wait(60)
+            return np.zeros((1, 3))
+
+    return Waiting

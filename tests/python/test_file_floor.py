@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import sixmat
-from conftest import world
+from conftest import waiting_class, world
 
 
 def test_an_empty_override_key_is_refused():
@@ -21,32 +21,21 @@ def test_an_empty_override_key_is_refused():
 
 @pytest.mark.parametrize("threads", [1000, 257, -1])
 def test_load_takes_threads_0_to_256_only(threads):
-    with pytest.raises(sixmat.WorldError, match=f"threads = {threads} is out of range \\(0 to 256"):
+    with pytest.raises(sixmat.WorldError, match=f"'threads' = {threads} is out of range: it must be between 0 and 256"):
         sixmat.World.load(world("roller_flat.toml"), threads=threads)
 
 
 def test_setting_threads_takes_0_to_256_only():
     w = sixmat.World.load(world("roller_flat.toml"), threads=1)
     for k in (1000, -1):
-        with pytest.raises(sixmat.WorldError, match=f"w.threads: threads = {k} is out of range"):
+        with pytest.raises(sixmat.WorldError, match=f"w.threads: 'threads' = {k} is out of range"):
             w.threads = k
     assert w.threads == 1
     w.threads = 2
     assert w.threads == 2
 
 
-class Waiting(sixmat.PythonEntity):
-    """One particle whose react waits for the test: the world is mid-step meanwhile."""
-    particle_count = 1
-    entered, proceed = threading.Event(), threading.Event()
-
-    def initial_state(self):
-        return {"p0": [[20.0, 6.0, 20.0]], "d": 0.9}
-
-    def react(self, ctx):
-        Waiting.entered.set()
-        assert Waiting.proceed.wait(60)
-        return np.zeros((1, 3))
+Waiting = waiting_class()
 
 
 def test_threads_are_not_changed_under_a_step_on_another_thread():

@@ -2,11 +2,10 @@
 the same bits as one after the other; entities written in Python take it back."""
 import threading
 
-import numpy as np
 import pytest
 
 import sixmat
-from conftest import ROOT, world
+from conftest import ROOT, waiting_class, world
 from inchworm import Inchworm, python_world_text
 
 
@@ -69,18 +68,7 @@ def test_python_entities_on_several_threads_equal_one():
     assert bits(worlds[0]) == bits(worlds[1])
 
 
-class Waiting(sixmat.PythonEntity):
-    """One particle whose react waits for the test: the world is mid-step meanwhile."""
-    particle_count = 1
-    entered, proceed = threading.Event(), threading.Event()
-
-    def initial_state(self):
-        return {"p0": [[20.0, 6.0, 20.0]], "d": 0.9}
-
-    def react(self, ctx):
-        Waiting.entered.set()
-        assert Waiting.proceed.wait(60)
-        return np.zeros((1, 3))
+Waiting = waiting_class()
 
 
 def test_one_world_is_stepped_by_one_thread_at_a_time():

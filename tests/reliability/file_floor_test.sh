@@ -116,9 +116,9 @@ expect view_page_link 2 "is a symbolic link, not a regular file" -- "$sixmat" vi
 unchanged view_page_link
 
 # --- every --threads: 0 to 256 ---------------------------------------------------------------
-expect serve_threads 2 "--threads: threads = 1000 is out of range (0 to 256" -- \
+expect serve_threads 2 "--threads must be a whole number from 0 to 256, not '1000'" -- \
   "$sixmat" serve "$out/calm.toml" --plugin-path "$faulty" --threads 1000 --port 0
-expect view_threads 2 "--threads: threads = 1000 is out of range (0 to 256" -- \
+expect view_threads 2 "--threads must be a whole number from 0 to 256, not '1000'" -- \
   "$sixmat" view "$out/calm.toml" --quiet --plugin-path "$faulty" --threads 1000 -o "$out/t.html"
-expect run_threads_negative 2 "--threads: threads = -1 is out of range" -- "$run" --out "$out/r6" --threads -1
+expect run_threads_negative 2 "--threads must be a whole number from 0 to 256, not '-1'" -- "$run" --out "$out/r6" --threads -1
 finish

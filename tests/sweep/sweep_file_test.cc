@@ -11,7 +11,7 @@
 #include "sixmat/errors.h"
 #include "sweep_spec.h"
 #include "sweep_table.h"
-#include "toml_text.h"
+#include "override_text.h"
 
 namespace sixmat::sweep {
 namespace {
@@ -216,8 +216,8 @@ TEST(SweepFile, SetKeysArePathsIntoTheWorld) {
 
 // The threads of each run: the one check of every door (0 to 256, 0 automatic).
 TEST(SweepFile, ThreadsInTheCommonRange) {
-  expect_error("[sweep]\nworld = \"w\"\nthreads = 1000\n", "s.toml:3:11: threads = 1000 is out of range (0 to 256");
-  expect_error("[sweep]\nworld = \"w\"\nthreads = -1\n", "s.toml:3:11: threads = -1 is out of range");
+  expect_error("[sweep]\nworld = \"w\"\nthreads = 1000\n", "s.toml:3:11: 'threads' = 1000 is out of range: it must be between 0 and 256");
+  expect_error("[sweep]\nworld = \"w\"\nthreads = -1\n", "s.toml:3:11: 'threads' = -1 is out of range");
   EXPECT_EQ(read("[sweep]\nworld = \"w\"\nthreads = 256\n").threads, 256);
 }
 

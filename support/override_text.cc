@@ -1,4 +1,4 @@
-#include "toml_text.h"
+#include "override_text.h"
 
 #include <cctype>
 #include <charconv>
@@ -6,9 +6,21 @@
 #include <cstdio>
 #include <sstream>
 
+#include "error_list.h"
 #include "toml_string.h"
 
-namespace sixmat::sweep {
+namespace sixmat {
+
+std::pair<std::string, std::string> parse_override(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    // A text of megabytes is cut to its start and its length.
+    const std::string shown = text.size() <= 60 ? text : text.substr(0, 60) + "... (" + std::to_string(text.size()) + " bytes)";
+    throw InputError({std::string(kOverridePrefix) + shown +
+                      ": expected KEY=VALUE (for example simulation.time_step=0.005)"});
+  }
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
 
 std::string float_text(double x) {
   if (std::isnan(x)) return "nan";
@@ -57,4 +69,4 @@ std::string toml_text(const toml::node& node) {
   return os.str();
 }
 
-}  // namespace sixmat::sweep
+}  // namespace sixmat
