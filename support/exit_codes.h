@@ -9,7 +9,12 @@
 
 namespace sixmat {
 
-enum ExitStatus : int { kExitOk = 0, kExitRuntimeFailure = 1, kExitBadInput = 2, kExitInterrupted = 130 };
+enum ExitStatus : int {
+  kExitOk = 0,
+  kExitRuntimeFailure = 1,
+  kExitBadInput = 2,
+  kExitInterrupted = 130
+};
 
 /// kExitBadInput for InputError, CheckpointError, OutputPathError,
 /// LockError and FileReadError; kExitRuntimeFailure for anything else

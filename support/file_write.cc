@@ -34,7 +34,8 @@ std::string random_suffix() {
 void refuse_special(int dirfd, const std::string& leaf, const std::string& shown) {
   const std::string kind = special_file_kind(dirfd, leaf);
   if (!kind.empty()) {
-    throw OutputPathError(shown + ": is " + kind + ", not a regular file; it is neither written nor replaced");
+    throw OutputPathError(shown + ": is " + kind +
+                          ", not a regular file; it is neither written nor replaced");
   }
 }
 
@@ -52,7 +53,8 @@ std::string special_file_kind(int dirfd, const std::string& leaf) {
   return "not a regular file";
 }
 
-void write_file_at(int dirfd, const std::string& leaf, const std::string& shown, std::string_view bytes) {
+void write_file_at(int dirfd, const std::string& leaf, const std::string& shown,
+                   std::string_view bytes) {
   refuse_special(dirfd, leaf, shown);
   // The temporary file sits beside the target so that rename() stays within
   // one file system and is atomic there. Its name is unpredictable and it is
@@ -108,7 +110,8 @@ void write_file_durably(const std::filesystem::path& file, std::string_view byte
   if (leaf.empty() || leaf == "." || leaf == "..") {
     throw OutputPathError(file.string() + ": names a folder, not a file");
   }
-  const std::filesystem::path dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  const std::filesystem::path dir =
+      file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
   const int dirfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dirfd < 0) io_failure(file.string(), "cannot open its folder", errno);
   try {

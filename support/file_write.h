@@ -35,7 +35,8 @@ std::string special_file_kind(int dirfd, const std::string& leaf);
 /// above); `shown` names the file in messages. Throws OutputPathError for a
 /// target that is not a regular file, std::runtime_error naming the file
 /// for a failing write.
-void write_file_at(int dirfd, const std::string& leaf, const std::string& shown, std::string_view bytes);
+void write_file_at(int dirfd, const std::string& leaf, const std::string& shown,
+                   std::string_view bytes);
 
 /// The same for a path as the user gave it: its folder is reached as
 /// written (links and all: the user named it), the file itself is never a

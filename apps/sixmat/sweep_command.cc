@@ -3,14 +3,15 @@
 // the ranks of the job; one table row per run, plots, shares, final states.
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <thread>
 
 #include "cli.h"
 #include "exit_codes.h"
-#include "output_folder.h"
-#include "run_lock.h"
 #include "interrupt.h"
+#include "output_folder.h"
 #include "plural.h"
+#include "run_lock.h"
 #include "sweep_mpi.h"
 #include "sweep_outputs.h"
 #include "sweep_plot.h"

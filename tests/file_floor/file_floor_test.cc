@@ -26,8 +26,9 @@ namespace fs = std::filesystem;
 class FileFloor : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sixmat_file_floor_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("sixmat_file_floor_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "outside");
     fs::create_directories(dir_ / "out");
@@ -42,7 +43,8 @@ class FileFloor : public ::testing::Test {
   std::string precious() const { return text_of(dir_ / "outside/precious.txt"); }
   int temporaries() const {
     int n = 0;
-    for (const auto& e : fs::recursive_directory_iterator(dir_)) n += e.path().filename().string().find(".tmp.") != std::string::npos;
+    for (const auto& e : fs::recursive_directory_iterator(dir_))
+      n += e.path().filename().string().find(".tmp.") != std::string::npos;
     return n;
   }
   fs::path dir_;
@@ -69,12 +71,14 @@ TEST_F(FileFloor, AFifoIsNeitherWrittenNorReplaced) {
   const fs::path fifo = dir_ / "out/fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_NE(error_of([&] { write_file_durably(fifo, "x"); }).find("is a FIFO, not a regular file"), std::string::npos);
+  EXPECT_NE(error_of([&] { write_file_durably(fifo, "x"); }).find("is a FIFO, not a regular file"),
+            std::string::npos);
   EXPECT_TRUE(fs::is_fifo(fifo));
   const OutputFolder out(dir_ / "out", false);
   EXPECT_THROW(out.write_file("fifo", "x"), OutputPathError);
   // Opened for appending (a metrics file, a trajectory): refused, never blocking for a reader.
-  EXPECT_NE(error_of([&] { out.open_for_writing("fifo", true); }).find("is a FIFO"), std::string::npos);
+  EXPECT_NE(error_of([&] { out.open_for_writing("fifo", true); }).find("is a FIFO"),
+            std::string::npos);
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
   EXPECT_TRUE(fs::is_fifo(fifo));
   EXPECT_EQ(temporaries(), 0);
@@ -83,16 +87,22 @@ TEST_F(FileFloor, AFifoIsNeitherWrittenNorReplaced) {
 TEST_F(FileFloor, ALinkIsNeitherFollowedNorReplaced) {
   const fs::path link = dir_ / "out/link.csv";
   fs::create_symlink(dir_ / "outside/precious.txt", link);
-  EXPECT_NE(error_of([&] { write_file_durably(link, "x"); }).find("is a symbolic link, not a regular file"),
+  EXPECT_NE(error_of([&] {
+              write_file_durably(link, "x");
+            }).find("is a symbolic link, not a regular file"),
             std::string::npos);
   const OutputFolder out(dir_ / "out", false);
-  EXPECT_NE(error_of([&] { out.write_file("link.csv", "x"); }).find("link.csv is a symbolic link (to "),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { out.write_file("link.csv", "x"); }).find("link.csv is a symbolic link (to "),
+      std::string::npos);
   // A folder link inside the output folder leads nowhere either.
   fs::create_directory_symlink(dir_ / "outside", dir_ / "out/escape");
-  EXPECT_NE(error_of([&] { out.write_file("escape/p.png", "x"); }).find("escape is a symbolic link"),
-            std::string::npos);
-  EXPECT_NE(error_of([&] { out.open_for_writing("escape/t.csv", false); }).find("escape is a symbolic link"),
+  EXPECT_NE(
+      error_of([&] { out.write_file("escape/p.png", "x"); }).find("escape is a symbolic link"),
+      std::string::npos);
+  EXPECT_NE(error_of([&] {
+              out.open_for_writing("escape/t.csv", false);
+            }).find("escape is a symbolic link"),
             std::string::npos);
   EXPECT_TRUE(fs::is_symlink(link));
   EXPECT_EQ(precious(), "precious\n");
@@ -111,7 +121,9 @@ TEST_F(FileFloor, AnOutputFolderUnderAFileIsNamed) {
 TEST_F(FileFloor, ReadsRefuseAFifoWithoutWaiting) {
   const fs::path fifo = dir_ / "fifo";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
-  EXPECT_NE(error_of([&] { read_bounded_file(fifo, 100, "the sweep file"); }).find("a pipe (FIFO), not a regular file"),
+  EXPECT_NE(error_of([&] {
+              read_bounded_file(fifo, 100, "the sweep file");
+            }).find("a pipe (FIFO), not a regular file"),
             std::string::npos);
   EXPECT_THROW(regular_file_size(fifo, "the trajectory"), FileReadError);
   EXPECT_THROW(regular_file_size(dir_, "the trajectory"), FileReadError);
@@ -127,7 +139,8 @@ TEST(ThreadCount, ZeroToTheLimitIsTakenTheRestRefused) {
     EXPECT_FALSE(thread_count_problem(k).empty()) << k;
     EXPECT_THROW(checked_thread_count(k, "--threads"), InputError) << k;
   }
-  EXPECT_EQ(thread_count_problem(-1), "'threads' = -1 is out of range: it must be between 0 and 256 (0: automatic)");
+  EXPECT_EQ(thread_count_problem(-1),
+            "'threads' = -1 is out of range: it must be between 0 and 256 (0: automatic)");
 }
 
 TEST(ExitCodes, BadInputIsTwoTheRestOne) {

@@ -115,6 +115,25 @@ ln -s ../outside/precious.txt "$out/out/linked.html"
 expect view_page_link 2 "is a symbolic link, not a regular file" -- "$sixmat" view "$out/self.xyz" --quiet -o "$out/out/linked.html"
 unchanged view_page_link
 
+# --- a replicate started from its own dump: each copy gets its own rows (the file read once) ---
+cat >"$out/crowd.toml" <<'TOML'
+[simulation]
+steps = 2
+threads = 1
+
+[[entity]]
+name = "calm"
+plugin = "faulty"
+fault = "none"
+replicate = { count = [5, 1, 4], offset = [3.0, 0.0, 3.0] }
+TOML
+sed 's/^fault = "none"/fault = "none"\nstate = "crowd.csv"/' "$out/crowd.toml" >"$out/crowd_again.toml"
+expect replicate_dump 0 "" -- "$sixmat" run "$out/crowd.toml" --quiet --plugin-path "$faulty" --out "$out/r7" \
+  --dump-state "$out/crowd.csv"
+expect replicate_from_dump 0 "" -- "$sixmat" run "$out/crowd_again.toml" --quiet --plugin-path "$faulty" \
+  --out "$out/r8" --steps 0 --dump-state "$out/crowd_back.csv"
+cmp -s "$out/crowd.csv" "$out/crowd_back.csv" || fail "replicate_from_dump: the copies do not start from their own rows"
+
 # --- every --threads: 0 to 256 ---------------------------------------------------------------
 expect serve_threads 2 "--threads must be a whole number from 0 to 256, not '1000'" -- \
   "$sixmat" serve "$out/calm.toml" --plugin-path "$faulty" --threads 1000 --port 0
