@@ -43,7 +43,11 @@ StateFile read_state_rows(const std::string& file, const std::set<std::string>& 
       out.errors.push_back(file + ": " + std::to_string(e.size()) + " bytes; a state file is at most " +
                            std::to_string(kMaxStateFileBytes) + " (it is refused unread)");
     } else {
-      out.errors.push_back(named_at + ": cannot open the state file '" + shown(file) + "' (" + e.what() + ")");
+      // A missing file is said plainly; another reason (a FIFO, a folder) is named.
+      std::string why = e.what();
+      const std::string plain = file + ": cannot open the state file";
+      why = why == plain ? "" : " (" + (why.rfind(file + ": ", 0) == 0 ? why.substr(file.size() + 2) : why) + ")";
+      out.errors.push_back(named_at + ": cannot open the state file '" + shown(file) + "'" + why);
     }
     return out;
   }
