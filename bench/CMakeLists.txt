@@ -17,6 +17,13 @@ target_link_libraries(scale_bench PRIVATE sixmat::sixmat benchmark::benchmark)
 target_compile_definitions(scale_bench PRIVATE SIXMAT_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 sixmat_needs_product_plugins(scale_bench)
 
+# trajectory_bench: a frame of a moving world as NetCDF against extended
+# XYZ (seconds and bytes, ratios from the same run).
+add_executable(trajectory_bench trajectory_bench.cc)
+target_link_libraries(trajectory_bench PRIVATE sixmat::sixmat)
+target_compile_definitions(trajectory_bench PRIVATE SIXMAT_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+sixmat_needs_product_plugins(trajectory_bench)
+
 # scale_charts: the README's two log-log charts of cost per step (moving
 # particles; terrain size), PNGs through viz/plot.h (scripts/scale_charts.sh).
 if(TARGET sixmat::viz)

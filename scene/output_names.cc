@@ -58,6 +58,7 @@ std::vector<std::pair<std::string, std::string>> output_files(const OutputDef& o
   add("trajectory", out.trajectory);
   add("image", out.image);
   add("metrics", out.metrics);
+  if (!out.metrics.empty()) add("metrics", out.metrics + ".json");  // its units (table_sidecar.h)
   add("animation", out.animation);
   add("viewer", out.viewer);
   if (!out.animation.empty()) {

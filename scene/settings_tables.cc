@@ -132,7 +132,8 @@ void read_simulation(TomlReader& in, const toml::table& t, SimulationDef& sim, l
 void read_output(TomlReader& in, const toml::table& t, OutputDef& out) {
   in.reject_unknown(t,
                     {"trajectory", "every", "terrain_every_frame", "image", "view", "image_size",
-                     "animation", "max_frames", "keep_frames", "metrics", "plots", "viewer"},
+                     "animation", "max_frames", "keep_frames", "metrics", "plots", "viewer",
+                     "trajectory_precision", "metrics_layout"},
                     "[output]");
   for (auto [key, target] : {std::pair{"image", &out.image},
                              {"animation", &out.animation},
@@ -176,6 +177,27 @@ void read_output(TomlReader& in, const toml::table& t, OutputDef& out) {
   }
   if (auto n = t.get("terrain_every_frame")) {
     if (auto b = in.boolean(*n, "terrain_every_frame")) out.terrain_every_frame = *b;
+  }
+  if (auto n = t.get("trajectory_precision")) {
+    if (auto s = in.string(*n, "trajectory_precision")) {
+      if (*s != "float64" && *s != "float32")
+        in.errors().add(in.place(*n), "unknown trajectory_precision \"" + shown(*s) +
+                                          "\" (known: float64, float32)");
+      else if (!out.trajectory.ends_with(".nc"))
+        in.errors().add(in.place(*n), "'trajectory_precision' is for a NetCDF trajectory (a .nc name)");
+      out.trajectory_float32 = *s == "float32";
+    }
+  }
+  if (auto n = t.get("metrics_layout")) {
+    if (auto s = in.string(*n, "metrics_layout")) {
+      if (*s != "wide" && *s != "long")
+        in.errors().add(in.place(*n), "unknown metrics_layout \"" + shown(*s) + "\" (known: wide, long)");
+      out.metrics_long = *s == "long";
+    }
+  }
+  if (out.metrics_long && !out.plots.empty()) {
+    in.errors().add(in.place(*t.get("metrics_layout")),
+                    "'plots' are drawn from the wide metrics: metrics_layout = \"long\" has none");
   }
   if (auto n = t.get("max_frames")) {
     if (auto x = in.integer(*n, "max_frames", 2, 99999)) out.max_frames = *x;

@@ -6,7 +6,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libboost-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcairo2-dev python3-ase
+  libcairo2-dev python3-ase libnetcdf-dev python3-netcdf4
   valgrind clang-14 libclang-rt-14-dev
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   openmpi-bin libopenmpi-dev

@@ -1,5 +1,7 @@
 #include "sweep_table.h"
 
+#include "sixmat/table_sidecar.h"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -79,6 +81,17 @@ std::string Table::row(const RunResult& r) const {
     s += (c ? "," : "") + csv_cell(cell);
   }
   return s + "\n";
+}
+
+std::string Table::sidecar(const std::string& table, const std::string& world_text, double time_step) const {
+  TableSidecar s;
+  s.table = table;
+  s.layout = "wide";
+  s.world_file = spec_.world.string();
+  s.world_text = world_text;
+  s.time_step = time_step;
+  for (const std::string& c : columns_) s.columns.push_back({c, column_unit(c)});
+  return sidecar_json(s);
 }
 
 double Table::number(const RunResult& r, const std::string& column) const {

@@ -26,6 +26,9 @@ class Table {
   double number(const RunResult& r, const std::string& column) const;
   /// Column `column` of `r` as the table writes it.
   std::string text(const RunResult& r, const std::string& column) const;
+  /// The JSON sidecar of the table file `table` (sixmat/table_sidecar.h):
+  /// the columns' units, the sixmat version, the base world's hash and time step.
+  std::string sidecar(const std::string& table, const std::string& world_text, double time_step) const;
 
  private:
   const SweepSpec& spec_;

@@ -15,6 +15,13 @@
 // Entity::observable values as of its last React, one column per distinct
 // name over all entities in order of first appearance (empty where an entity
 // has no such observable). Numbers are %.10g.
+//
+// The long layout (metrics_layout = "long") has the same values as rows of
+//   step,time,entity,name,value
+// one per entity and quantity that has a value (progress_unit, a label, goes
+// to the sidecar), so that its columns never shift with the entities.
+// Either layout has a JSON sidecar <file>.json with the units of its
+// columns, the sixmat version and the world's hash (sixmat/table_sidecar.h).
 #pragma once
 
 #include <cstdio>
@@ -32,7 +39,9 @@ class MetricsWriter {
   /// Opens `file` and writes the header for the world's entities. Throws
   /// std::runtime_error naming the file when it cannot be written. With
   /// `append`, adds rows to an existing file (a resumed run) without a header.
-  MetricsWriter(const std::filesystem::path& file, const Simulation& sim, bool append = false);
+  enum class Layout { Wide, Long };
+  MetricsWriter(const std::filesystem::path& file, const Simulation& sim, bool append = false,
+                Layout layout = Layout::Wide);
   ~MetricsWriter();
   MetricsWriter(const MetricsWriter&) = delete;
   MetricsWriter& operator=(const MetricsWriter&) = delete;
@@ -45,14 +54,19 @@ class MetricsWriter {
   int rows() const { return rows_; }
 
  private:
+  void write_sidecar(const Simulation& sim) const;
+
   std::filesystem::path file_;
   std::FILE* out_ = nullptr;
+  Layout layout_;
+  std::vector<std::string> wide_;         // the wide layout's columns
   std::vector<std::string> columns_;      // the header, split
   std::vector<std::string> observables_;  // names of the observable columns
   std::vector<std::vector<int>>
       obs_column_;  // per entity: observable k -> column index among observables_
   int rows_ = 0;
   std::string buffer_;
+  std::vector<std::string> cells_;  // one entity's row, by wide column
 };
 
 }  // namespace sixmat::viz

@@ -50,7 +50,9 @@ RunRecorder::RunRecorder(const Simulation& sim, RunVisualsSpec spec, const Recor
     throw std::invalid_argument("max_frames must lie in 2 .. " + std::to_string(kMaxAnimationFrames));
   }
   if (!spec_.metrics.empty()) {
-    metrics_ = std::make_unique<MetricsWriter>(spec_.metrics, sim, spec_.append_metrics);
+    metrics_ = std::make_unique<MetricsWriter>(
+        spec_.metrics, sim, spec_.append_metrics,
+        spec_.metrics_long ? MetricsWriter::Layout::Long : MetricsWriter::Layout::Wide);
   }
   track_points_.resize(sim.entities().size());
   track_every_ = spec_.track_every;

@@ -45,6 +45,7 @@ struct RunVisualsSpec {
   PictureSpec picture;          // camera, size, options for the image and the animation
   AnimationOptions animation_options;
   bool keep_frames_for_resume = false;  // a run that writes checkpoints keeps the frames
+  bool metrics_long = false;    // metrics_layout = "long" (metrics_writer.h)
   bool append_metrics = false;  // a resumed run: add rows to the existing metrics file
 };
 

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstring>
+#include <string_view>
 
 namespace sixmat::viz {
 
@@ -62,6 +63,14 @@ std::vector<std::pair<std::string, std::string>> parse_comment_line(const std::s
 
 XyzReader::XyzReader(const std::filesystem::path& file) : file_(file), in_(file) {
   if (!in_) throw XyzError(file.string() + ": cannot read trajectory: " + std::strerror(errno));
+  char magic[3] = {};
+  in_.read(magic, sizeof magic);
+  if (in_.gcount() == 3 && std::string_view(magic, 3) == "CDF") {
+    throw XyzError(file.string() + ": is a NetCDF trajectory; this reads extended XYZ (run the world with "
+                   "an .xyz trajectory, or read the NetCDF with OVITO, VMD, MDAnalysis or ASE)");
+  }
+  in_.clear();
+  in_.seekg(0);
 }
 
 void XyzReader::fail(const std::string& message) const {

@@ -2,20 +2,22 @@
 // one frame at a time, so a long run's file never has to fit in memory.
 //
 //   <count>
-//   Properties=species:S:1:pos:R:3:momenta:R:3:id:I:1:radius:R:1:part:S:1:entity:S:1:local:I:1
+//   Properties=species:S:1:pos:R:3:velo:R:3:momenta:R:3:masses:R:1:id:I:1:radius:R:1:
+//     part_id:I:1:part:S:1:entity_id:I:1:entity:S:1:local:I:1
 //     step=.. time=.. terrain=F terrain_file=<name>_terrain.xyz ..
-//   X <x> <y> <z> <vx> <vy> <vz> <id> <radius> <part> <entity> <local>      (count rows)
+//   He <x> <y> <z> <vx> <vy> <vz> <vx> <vy> <vz> 1 <id> 1 <part_id> <part> <entity_id> <entity> <local>
 //
 // Columns are found by name from Properties, so other extended XYZ files with
-// at least species and pos read too. Velocities are read from `momenta`
-// (sixmat's particles have unit mass), `vel` (files before the momenta
-// column) or `velo`. When a `part:S:1` column is present it names the
-// particle's kind instead of species (so that species can hold a chemical
-// symbol, as ASE requires: "X" for sixmat's particles). The terrain is read
+// at least species and pos read too, and so do sixmat's older files.
+// Velocities are read from `momenta` (sixmat's particles have unit mass),
+// `vel` (files before the momenta column) or `velo`. When a `part:S:1`
+// column is present it names the particle's kind instead of species (so that
+// species can hold a chemical symbol, as ASE requires). The terrain is read
 // from the file a frame's `terrain_file=` names (a plain name in the same
 // folder), or from terrain rows (kind "terrain") in the frames: in every
 // frame, or in the first frame only as older files have it. The reader keeps
-// the first terrain it sees and hands it out with every frame.
+// the first terrain it sees and hands it out with every frame. A NetCDF
+// trajectory is refused with a message that says so.
 #pragma once
 
 #include <Eigen/Core>

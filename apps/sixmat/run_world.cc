@@ -141,7 +141,9 @@ int run_world(Simulation& sim, const RunPlan& plan, const ResumePoint* resume) {
       const int frames = mark ? static_cast<int>(mark->count) : 0;
       initial_frame = frames == 0;
       trajectory = std::make_unique<TrajectoryWriter>(folder->open_for_writing(out.trajectory, mark != nullptr),
-                                                      folder->join(out.trajectory), out.terrain_every_frame, frames);
+                                                      folder->join(out.trajectory),
+                                                      TrajectoryOptions{out.terrain_every_frame, out.trajectory_float32},
+                                                      frames);
       if (!plan.checkpoint_file.empty()) {
         trajectory_file = mark ? std::make_unique<GrowingFile>(*folder, out.trajectory, mark->bytes, mark->hash)
                                : std::make_unique<GrowingFile>(*folder, out.trajectory);
@@ -154,6 +156,7 @@ int run_world(Simulation& sim, const RunPlan& plan, const ResumePoint* resume) {
       vs.animation = path(out.animation);
       vs.metrics = path(out.metrics);
       vs.plots = path(out.plots);
+      vs.metrics_long = out.metrics_long;
       vs.animation_every = vs.metrics_every = vs.track_every = out.every;
       vs.max_frames = out.max_frames;
       vs.last_step = plan.target_step;

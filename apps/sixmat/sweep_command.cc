@@ -12,6 +12,7 @@
 #include "sweep_outputs.h"
 #include "sweep_plot.h"
 #include "sweep_runner.h"
+#include "sixmat/table_sidecar.h"
 
 namespace sixmat::cli {
 
@@ -87,9 +88,13 @@ void check_columns(const sweep::SweepSpec& spec, const sweep::Table& table) {
 }
 
 // The world of run 0 gives the columns; when it does not load, the base world.
-std::vector<std::string> probe_columns(const sweep::RunSetup& setup, int& threads) {
+// `world_text` and `time_step` are that world's, for the table's sidecar.
+std::vector<std::string> probe_columns(const sweep::RunSetup& setup, int& threads, std::string& world_text,
+                                       double& time_step) {
   auto columns = [&](const Simulation& sim) {
     if (threads == 0) threads = sim.threads();  // the world's own choice
+    world_text = sim.text();
+    time_step = sim.time_step();
     return sweep::record_columns(*setup.spec, sim);
   };
   try {
@@ -115,7 +120,9 @@ int sweep_root(Plan& plan, const Args& args, const std::function<long long(const
   const sweep::SweepSpec& spec = plan.spec;
   const bool quiet = args.flag("quiet"), allow_any = args.flag("allow-any-path");
   int threads = spec.threads;
-  std::vector<std::string> recorded = probe_columns(plan.setup, threads);
+  std::string world_text;
+  double time_step = 0.0;
+  std::vector<std::string> recorded = probe_columns(plan.setup, threads, world_text, time_step);
   const sweep::Table table(spec, recorded);
   check_columns(spec, table);
   plan.setup.threads = std::max(1, threads);
@@ -123,6 +130,8 @@ int sweep_root(Plan& plan, const Args& args, const std::function<long long(const
   const fs::path out_dir = args.value("out").value_or(".");
   SweepOutputs outputs(table, output_path(out_dir, spec.table, allow_any),
                        args.value("dump-dir") ? fs::path(*args.value("dump-dir")) : fs::path(), plan.total, !quiet);
+  write_file_atomically(sidecar_file(outputs.table_file()),
+                        table.sidecar(outputs.table_file().filename().string(), world_text, time_step));
   install_interrupt_handlers();
   sweep::Hooks hooks;
   hooks.stop = [] { return interrupt_requested(); };
@@ -131,7 +140,7 @@ int sweep_root(Plan& plan, const Args& args, const std::function<long long(const
   const long long handed = run(hooks);
   const std::vector<sweep::RunResult>& rows = outputs.finish();
   const bool interrupted = handed < plan.total || static_cast<long long>(rows.size()) < plan.total;
-  std::vector<std::string> wrote = {outputs.table_file().string()};
+  std::vector<std::string> wrote = {outputs.table_file().string(), sidecar_file(outputs.table_file()).string()};
   int status = interrupted ? kInterrupted : kOk;
   for (const sweep::PlotSpec& p : spec.plots) {
     try {

@@ -13,7 +13,8 @@
 namespace sixmat {
 
 struct OutputDef {
-  std::string trajectory;  // extended XYZ path ("" = none), relative to --out
+  std::string trajectory;  // extended XYZ, or NetCDF for ".nc" ("" = none), relative to --out
+  bool trajectory_float32 = false;  // trajectory_precision = "float32" (NetCDF only)
   long long every = 100;   // steps between trajectory frames, metrics rows, animation frames
   bool terrain_every_frame = false;
   std::string image;       // PNG of the final state with tracks ("" = none)
@@ -23,6 +24,7 @@ struct OutputDef {
   long long max_frames = 600;  // cap on the animation's frames (every k-th drawn beyond it)
   bool keep_frames = false;    // keep the animation's PNG frames after encoding
   std::string metrics;     // per-entity metrics CSV ("" = none)
+  bool metrics_long = false;  // metrics_layout = "long": step,time,entity,name,value rows
   std::string plots;       // prefix of progress and speed plots ("" = none; needs metrics)
   std::string viewer;      // self-contained HTML browser viewer ("" = none; docs/pictures.md)
   std::map<std::string, SourcePlace> places;  // where each output name was written (by key)

@@ -17,3 +17,23 @@ if(TARGET sixmat)
   set_tests_properties(viz.ase_reads_trajectories PROPERTIES TIMEOUT 120
     ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
 endif()
+
+# NetCDF trajectories read by python3-netcdf4 and ASE's NetCDFTrajectory, to
+# the bits of --dump-state, and whole across a signal and a resume.
+if(TARGET sixmat)
+  add_test(NAME viz.netcdf_trajectories
+    COMMAND ${SIXMAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/netcdf_read_test.py $<TARGET_FILE:sixmat>
+            ${PROJECT_SOURCE_DIR}/tests/data ${CMAKE_CURRENT_BINARY_DIR}/out_netcdf)
+  set_tests_properties(viz.netcdf_trajectories PROPERTIES TIMEOUT 120
+    ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+endif()
+
+# The metrics' long layout and the units sidecars of metrics and sweep tables.
+if(TARGET sixmat)
+  add_test(NAME viz.metrics_layouts
+    COMMAND ${SIXMAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/metrics_layout_test.py $<TARGET_FILE:sixmat>
+            ${PROJECT_SOURCE_DIR}/tests/data ${PROJECT_SOURCE_DIR}/tests/sweep/data
+            ${CMAKE_CURRENT_BINARY_DIR}/out_metrics_layouts)
+  set_tests_properties(viz.metrics_layouts PROPERTIES TIMEOUT 120
+    ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+endif()

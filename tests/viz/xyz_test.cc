@@ -170,6 +170,47 @@ TEST(XyzReader, PartColumnNamesTheKindAndBlankLinesAreSkipped) {
   EXPECT_FALSE(r.next(f));
 }
 
+// The rows' numbers are printf's %.10g of the state, digit for digit, and
+// the velocities are written twice (velo, then momenta), the same text.
+TEST(XyzReader, RowsHoldTheStateAsPercentTenG) {
+  ScratchDir dir;
+  const auto file = dir / "chain.xyz";
+  std::vector<Eigen::Matrix3Xd> vel;
+  const auto states = write_chain_trajectory(file, 2, 30, &vel);
+  std::ifstream in(file);
+  std::string line;
+  for (int skip = 0; skip < 62 + 2 + 2; ++skip) std::getline(in, line);  // frame 0 and the next header
+  for (int k = 0; k < 62; ++k) {
+    ASSERT_TRUE(std::getline(in, line));
+    std::istringstream row(line);
+    std::string species, field;
+    row >> species;
+    std::vector<std::string> numbers;
+    for (int c = 0; c < 9 && row >> field; ++c) numbers.push_back(field);
+    ASSERT_EQ(numbers.size(), 9u) << line;
+    for (int d = 0; d < 3; ++d) {
+      char want[40];
+      std::snprintf(want, sizeof want, "%.10g", states[1](d, k));
+      EXPECT_EQ(numbers[static_cast<std::size_t>(d)], want) << line;
+      std::snprintf(want, sizeof want, "%.10g", vel[1](d, k));
+      EXPECT_EQ(numbers[static_cast<std::size_t>(3 + d)], want) << line;
+      EXPECT_EQ(numbers[static_cast<std::size_t>(6 + d)], want) << line;
+    }
+  }
+}
+
+TEST(XyzReader, RefusesANetcdfTrajectorySayingSo) {
+  ScratchDir dir;
+  const auto file = dir / "run.xyz";
+  std::ofstream(file, std::ios::binary) << std::string("CDF\x02\0\0\0\x01", 8);
+  try {
+    XyzReader r(file);
+    FAIL() << "read a NetCDF file as XYZ";
+  } catch (const XyzError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a NetCDF trajectory"), std::string::npos) << e.what();
+  }
+}
+
 TEST(XyzReader, TheTerrainFileIsWrittenOnceWithIdsAfterTheMovingParticles) {
   ScratchDir dir;
   const auto file = dir / "chain.xyz";
@@ -180,14 +221,16 @@ TEST(XyzReader, TheTerrainFileIsWrittenOnceWithIdsAfterTheMovingParticles) {
   std::getline(in, count);
   std::getline(in, header);
   EXPECT_EQ(count, "62");
-  EXPECT_NE(header.find("Properties=species:S:1:pos:R:3:momenta:R:3:id:I:1:radius:R:1:part:S:1:"
-                        "entity:S:1:local:I:1 "),
+  EXPECT_NE(header.find("Properties=species:S:1:pos:R:3:velo:R:3:momenta:R:3:masses:R:1:id:I:1:"
+                        "radius:R:1:part_id:I:1:part:S:1:entity_id:I:1:entity:S:1:local:I:1 "),
             std::string::npos)
       << header;
   EXPECT_NE(header.find(" terrain_file=chain_terrain.xyz "), std::string::npos) << header;
   std::string row;
   std::getline(in, row);
-  EXPECT_NE(row.find(" 0 1 test_body chain 0"), std::string::npos) << row;  // id 0, radius 1
+  // species H (part type 1), momenta = velo, mass 1, id 0, radius 1, part 1, entity 0.
+  EXPECT_EQ(row.substr(0, 2), "H ") << row;
+  EXPECT_NE(row.find(" 1 0 1 1 test_body 0 chain 0"), std::string::npos) << row;
   // The terrain file: one frame of the static particles, ids from 62 on.
   XyzReader t(dir / "chain_terrain.xyz");
   XyzFrame f;
@@ -199,7 +242,8 @@ TEST(XyzReader, TheTerrainFileIsWrittenOnceWithIdsAfterTheMovingParticles) {
   std::getline(tin, count);
   std::getline(tin, header);
   std::getline(tin, row);
-  EXPECT_NE(row.find(" 62 1 terrain terrain 0"), std::string::npos) << row;
+  EXPECT_EQ(row.substr(0, 3), "He ") << row;  // the terrain's type follows the parts'
+  EXPECT_NE(row.find(" 62 1 2 terrain -1 terrain 0"), std::string::npos) << row;
 }
 
 // Files written before the momenta column (velocities in `vel`, the
