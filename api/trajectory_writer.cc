@@ -30,12 +30,11 @@ std::string comment_value(const std::string& s) {
   return out + "\"";
 }
 
-/// x as printf's %.10g writes it (to_chars with a precision is specified so), faster.
-char* put_number(char* at, double x) {
-  return std::to_chars(at, at + 32, x, std::chars_format::general, 10).ptr;
-}
+/// x in the fewest digits that read back to the same double: the file holds
+/// the state to the bit, like --dump-state (at most 24 characters).
+char* put_number(char* at, double x) { return std::to_chars(at, at + 25, x).ptr; }
 
-char* put_int(char* at, long long x) { return std::to_chars(at, at + 24, x).ptr; }
+char* put_int(char* at, long long x) { return std::to_chars(at, at + 21, x).ptr; }
 
 char* put_text(char* at, std::string_view s) {
   std::memcpy(at, s.data(), s.size());
@@ -142,8 +141,8 @@ void append_rows(std::string& out, const Simulation& sim, const std::vector<int>
   std::size_t longest = terrain.size();
   for (const auto& n : names) longest = std::max(longest, n.size());
   for (const auto& e : entities) longest = std::max(longest, e.name.size());
-  // 9 numbers and 6 integers at most 32 bytes each, two names and blanks.
-  const std::size_t row_bound = 9 * 32 + 6 * 24 + 2 * longest + 32;
+  // 9 numbers of at most 25 bytes, 6 integers of at most 21, two names, the symbol and blanks.
+  const std::size_t row_bound = 9 * 25 + 6 * 21 + 2 * longest + 32;
   std::size_t used = out.size();
   out.resize(used + static_cast<std::size_t>(last - first) * row_bound);
   char* at = out.data() + used;
@@ -266,7 +265,8 @@ void TrajectoryWriter::write_frame(const Simulation& sim) {
   if (separate && frames_ == 0) write_terrain_file(sim);
   const Parts& pt = parts(sim);
   const int count = options_.terrain_every_frame ? sim.particles() : sim.moving();
-  buffer_ = std::to_string(count) + "\n";
+  buffer_.clear();  // keeps its room: a frame's text is megabytes for a large world
+  buffer_ += std::to_string(count) + "\n";
   buffer_ += comment_line(sim, options_.terrain_every_frame && has_terrain ? "T" : "F");
   if (separate) buffer_ += " terrain_file=" + comment_value(terrain_file_.filename().string());
   buffer_ += " pbc=\"F F F\"\n";

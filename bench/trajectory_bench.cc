@@ -4,7 +4,7 @@
 // Prints a Markdown table: per frame the seconds and bytes of each format
 // and their ratios (NetCDF / XYZ), the best of several rounds.
 //
-// usage: trajectory_bench [WORLD] [FRAMES]   (default worlds/crowd_100.toml, 20)
+// usage: trajectory_bench [WORLD] [FRAMES] [xyz|nc]   (default worlds/crowd_100.toml, 20, both)
 #include <unistd.h>
 
 #include <algorithm>
@@ -52,9 +52,10 @@ int main(int argc, char** argv) {
       std::filesystem::temp_directory_path() / ("sixmat_trajectory_bench_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   Figures xyz, nc;
+  const std::string only = argc > 3 ? argv[3] : "";  // "xyz" or "nc": one format, for a profile
   for (int round = 0; round < 3; ++round) {
-    measure(sim, dir / "frames.xyz", frames, xyz);
-    measure(sim, dir / "frames.nc", frames, nc);
+    if (only != "nc") measure(sim, dir / "frames.xyz", frames, xyz);
+    if (only != "xyz") measure(sim, dir / "frames.nc", frames, nc);
   }
   std::filesystem::remove_all(dir);
   std::printf("| %s: %d moving particles, %d frames, best of 3 | XYZ | NetCDF float64 | NetCDF / XYZ |\n",

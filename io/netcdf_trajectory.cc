@@ -14,6 +14,10 @@ namespace sixmat {
 
 namespace {
 
+// The library's I/O buffer: a frame of a large world goes out in a few
+// writes, not page by page.
+constexpr std::size_t kChunkBytes = std::size_t{4} << 20;
+
 constexpr const char* kUnitsNote =
     "sixmat model units: lengths and times are the model's numbers; the unit names are the "
     "AMBER convention's";
@@ -51,10 +55,12 @@ NetcdfTrajectory::NetcdfTrajectory(const std::string& open_as, const std::string
   ids_.resize(static_cast<std::size_t>(layout_.atoms));
   for (int a = 0; a < layout_.atoms; ++a) ids_[static_cast<std::size_t>(a)] = a;
   if (frames_written == 0) {
-    check(nc_create(open_as.c_str(), NC_CLOBBER | NC_64BIT_OFFSET, &ncid_), "cannot write trajectory");
+    std::size_t chunk = kChunkBytes;
+    check(nc__create(open_as.c_str(), NC_CLOBBER | NC_64BIT_OFFSET | NC_SHARE, 0, &chunk, &ncid_), "cannot write trajectory");
     define();
   } else {
-    check(nc_open(open_as.c_str(), NC_WRITE, &ncid_), "cannot open the trajectory to continue");
+    std::size_t chunk = kChunkBytes;
+    check(nc__open(open_as.c_str(), NC_WRITE | NC_SHARE, &chunk, &ncid_), "cannot open the trajectory to continue");
     int old = 0;
     check(nc_set_fill(ncid_, NC_NOFILL, &old), "cannot open the trajectory to continue");
     find_variables();

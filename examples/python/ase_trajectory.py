@@ -1,6 +1,7 @@
 """A trajectory written by `sixmat run`, read with ASE, next to the live state
 of the same world stepped from Python: frame by frame the positions agree to
-the file's ten digits (extended XYZ, docs/world_format.md [output]).
+the bit (extended XYZ keeps the digits that read back to the same double,
+docs/pictures.md).
 
     PYTHONPATH=build/release/python /usr/bin/python3 examples/python/ase_trajectory.py [--out DIR]
 """
@@ -49,7 +50,7 @@ def main():
         print(f"step {step:5d}: centroid {centre.round(3)} (file) {w.p[:n].mean(axis=0).round(3)} (live),"
               f" largest difference {gap:.2e}")
     assert worst < 1e-9, f"the file and the live state differ by {worst:.3g} relative"
-    print(f"every frame agrees with the live state to {worst:.1e} relative (the file keeps 10 digits)")
+    print(f"every frame agrees with the live state to {worst:.1e} relative")
 
 
 if __name__ == "__main__":

@@ -11,6 +11,9 @@
 //     step=.. time=.. terrain=F terrain_file=<name>_terrain.xyz pbc="F F F"
 //   He <x> <y> <z> <vx> <vy> <vz> <vx> <vy> <vz> 1 <id> 1 <part_id> <part> <entity_id> <entity> <local>
 //
+// Numbers are written in the fewest digits that read back to the same
+// double (std::to_chars), so a frame holds the state to the bit.
+//
 // Each part of the world has a type (part_id, from 1, in order of first
 // appearance; the terrain's last) and a chemical symbol as its species (type
 // 1 H, 2 He, ...): OVITO colours particle types by species, ASE's symbols

@@ -11,8 +11,9 @@ extxyz reader (Debian's python3-ase 3.22: ase.io.read(..., index=":")):
 - atoms.get_velocities() returns the velocities: ASE 3.22 maps no column
   name to velocities; get_velocities() is get_momenta() / get_masses(), and
   the file has `momenta` (the velocities) with unit `masses`. Checked
-  against the final state sixmat dumps (--dump-state, %.17g): the file
-  has %.10g. The same numbers are in `velo`, OVITO's name for velocities;
+  against the final state sixmat dumps (--dump-state, %.17g) to the bit:
+  the file's numbers are the shortest that read back to the same double.
+  The same numbers are in `velo`, OVITO's name for velocities;
 - the species are chemical symbols, one per part (ASE's symbols differ by
   part), with the integer part_id beside them; the `id` column is the
   global index, `radius` is 1.0 (half the contact range 2), `part` names
@@ -109,7 +110,7 @@ err = np.max(np.abs(v - final_v) / scale)
 print("get_velocities() of the last frame against --dump-state: max relative difference %.3g, |v| up to %.3g"
       % (err, np.max(np.abs(v))))
 check(np.max(np.abs(v)) > 1e-3, "the velocities are not all zero")
-check(err < 1e-8, "get_velocities() returns the state's velocities")
+check(np.array_equal(v, final_v), "get_velocities() returns the state's velocities to the bit")
 check(np.all(frames[0].get_velocities() == 0), "step 0: the worms are at rest")
 check(list(last.arrays["id"]) == list(range(124)), "id is the global index")
 check(np.all(last.arrays["radius"] == 1.0), "radius 1")
@@ -154,7 +155,7 @@ print("worms.xyz with terrain_every_frame: %d frames of %s particles"
       % (len(frames), sorted({len(a) for a in frames})))
 check(all(len(a) == 3724 for a in frames), "every frame has all 3724 particles")
 check(not os.path.exists(os.path.join(out, "every", "worms_terrain.xyz")), "no terrain file then")
-check(np.allclose(frames[-1].get_velocities()[:124], final_v, rtol=1e-8, atol=1e-12),
+check(np.array_equal(frames[-1].get_velocities()[:124], final_v),
       "get_velocities() with the terrain in every frame")
 
 if failures:

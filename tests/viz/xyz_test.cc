@@ -1,5 +1,6 @@
 // Extended XYZ as sixmat writes it, read back by sixmat's own reader and by ASE.
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -170,9 +171,10 @@ TEST(XyzReader, PartColumnNamesTheKindAndBlankLinesAreSkipped) {
   EXPECT_FALSE(r.next(f));
 }
 
-// The rows' numbers are printf's %.10g of the state, digit for digit, and
-// the velocities are written twice (velo, then momenta), the same text.
-TEST(XyzReader, RowsHoldTheStateAsPercentTenG) {
+// The rows' numbers read back to the state's doubles, bit for bit, in the
+// fewest digits that do (no trailing digits beyond them), and the velocities
+// are written twice (velo, then momenta), the same text.
+TEST(XyzReader, RowsHoldTheStateToTheBit) {
   ScratchDir dir;
   const auto file = dir / "chain.xyz";
   std::vector<Eigen::Matrix3Xd> vel;
@@ -180,6 +182,7 @@ TEST(XyzReader, RowsHoldTheStateAsPercentTenG) {
   std::ifstream in(file);
   std::string line;
   for (int skip = 0; skip < 62 + 2 + 2; ++skip) std::getline(in, line);  // frame 0 and the next header
+  int moving = 0;
   for (int k = 0; k < 62; ++k) {
     ASSERT_TRUE(std::getline(in, line));
     std::istringstream row(line);
@@ -189,14 +192,26 @@ TEST(XyzReader, RowsHoldTheStateAsPercentTenG) {
     for (int c = 0; c < 9 && row >> field; ++c) numbers.push_back(field);
     ASSERT_EQ(numbers.size(), 9u) << line;
     for (int d = 0; d < 3; ++d) {
-      char want[40];
-      std::snprintf(want, sizeof want, "%.10g", states[1](d, k));
-      EXPECT_EQ(numbers[static_cast<std::size_t>(d)], want) << line;
-      std::snprintf(want, sizeof want, "%.10g", vel[1](d, k));
-      EXPECT_EQ(numbers[static_cast<std::size_t>(3 + d)], want) << line;
-      EXPECT_EQ(numbers[static_cast<std::size_t>(6 + d)], want) << line;
+      const std::string& p = numbers[static_cast<std::size_t>(d)];
+      const std::string& v = numbers[static_cast<std::size_t>(3 + d)];
+      EXPECT_EQ(std::strtod(p.c_str(), nullptr), states[1](d, k)) << line;
+      EXPECT_EQ(std::strtod(v.c_str(), nullptr), vel[1](d, k)) << line;
+      EXPECT_EQ(numbers[static_cast<std::size_t>(6 + d)], v) << line;
+      char shortest[40];
+      for (int digits = 1; digits <= 17; ++digits) {  // the fewest digits %g needs to read back
+        std::snprintf(shortest, sizeof shortest, "%.*g", digits, states[1](d, k));
+        if (std::strtod(shortest, nullptr) == states[1](d, k)) break;
+      }
+      const auto digits_of = [](const std::string& s) {
+        std::size_t n = 0;
+        for (char c : s.substr(0, s.find_first_of("eE"))) n += c >= '0' && c <= '9';
+        return n;
+      };
+      EXPECT_LE(digits_of(p), digits_of(shortest) + 1) << p << " against " << shortest;
+      if (vel[1](d, k) != 0.0) ++moving;
     }
   }
+  EXPECT_GT(moving, 0);
 }
 
 TEST(XyzReader, RefusesANetcdfTrajectorySayingSo) {
