@@ -14,9 +14,12 @@ namespace sixmat {
 
 namespace {
 
-// The library's I/O buffer: a frame of a large world goes out in a few
-// writes, not page by page.
-constexpr std::size_t kChunkBytes = std::size_t{4} << 20;
+// The library's I/O buffer, and the frame size (particles) from which frames
+// bypass it (trajectory_bench and callgrind: 6,200 particles cost 0.6 ms a
+// frame through the buffer, 0.1 ms past it; 62 particles take fewer system
+// calls through it).
+constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
+constexpr int kDirectAtoms = 2000;
 
 constexpr const char* kUnitsNote =
     "sixmat model units: lengths and times are the model's numbers; the unit names are the "
@@ -54,13 +57,17 @@ NetcdfTrajectory::NetcdfTrajectory(const std::string& open_as, const std::string
   }
   ids_.resize(static_cast<std::size_t>(layout_.atoms));
   for (int a = 0; a < layout_.atoms; ++a) ids_[static_cast<std::size_t>(a)] = a;
+  // Large frames go straight to the file (NC_SHARE: no page buffer to read
+  // back, fill and copy); small ones through the library's buffer, a few
+  // system calls a frame. The bytes are the same either way.
+  const int io = layout_.atoms >= kDirectAtoms ? NC_SHARE : 0;
   if (frames_written == 0) {
     std::size_t chunk = kChunkBytes;
-    check(nc__create(open_as.c_str(), NC_CLOBBER | NC_64BIT_OFFSET | NC_SHARE, 0, &chunk, &ncid_), "cannot write trajectory");
+    check(nc__create(open_as.c_str(), NC_CLOBBER | NC_64BIT_OFFSET | io, 0, &chunk, &ncid_), "cannot write trajectory");
     define();
   } else {
     std::size_t chunk = kChunkBytes;
-    check(nc__open(open_as.c_str(), NC_WRITE | NC_SHARE, &chunk, &ncid_), "cannot open the trajectory to continue");
+    check(nc__open(open_as.c_str(), NC_WRITE | io, &chunk, &ncid_), "cannot open the trajectory to continue");
     int old = 0;
     check(nc_set_fill(ncid_, NC_NOFILL, &old), "cannot open the trajectory to continue");
     find_variables();
