@@ -6,34 +6,27 @@ if(TARGET sixmat_viz)
   sixmat_add_test(viz_outputs_test SOURCES outputs_test.cc LIBS sixmat_viz)
 endif()
 
-# ASE (Debian's python3-ase, so Debian's python: the PATH's python3 may be a
-# virtual environment without it) reads `sixmat run`'s trajectories: velocities
-# through get_velocities(), the same particle count in every frame.
-set(SIXMAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with ASE for tests/viz/ase_read_test.py")
+# Scripts run by Debian's python (python3-ase, python3-netcdf4: the PATH's
+# python3 may be a virtual environment without them) that read `sixmat run`'s
+# outputs as users' tools do. Each takes SIXMAT DATA [more] OUTDIR.
+set(SIXMAT_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with ASE and netCDF4 for tests/viz/*.py")
 if(TARGET sixmat)
-  add_test(NAME viz.ase_reads_trajectories
-    COMMAND ${SIXMAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ase_read_test.py $<TARGET_FILE:sixmat>
-            ${PROJECT_SOURCE_DIR}/tests/data ${CMAKE_CURRENT_BINARY_DIR}/out_ase)
-  set_tests_properties(viz.ase_reads_trajectories PROPERTIES TIMEOUT 120
-    ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
-endif()
-
-# NetCDF trajectories read by python3-netcdf4 and ASE's NetCDFTrajectory, to
-# the bits of --dump-state, and whole across a signal and a resume.
-if(TARGET sixmat)
-  add_test(NAME viz.netcdf_trajectories
-    COMMAND ${SIXMAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/netcdf_read_test.py $<TARGET_FILE:sixmat>
-            ${PROJECT_SOURCE_DIR}/tests/data ${CMAKE_CURRENT_BINARY_DIR}/out_netcdf)
-  set_tests_properties(viz.netcdf_trajectories PROPERTIES TIMEOUT 120
-    ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
-endif()
-
-# The metrics' long layout and the units sidecars of metrics and sweep tables.
-if(TARGET sixmat)
-  add_test(NAME viz.metrics_layouts
-    COMMAND ${SIXMAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/metrics_layout_test.py $<TARGET_FILE:sixmat>
-            ${PROJECT_SOURCE_DIR}/tests/data ${PROJECT_SOURCE_DIR}/tests/sweep/data
-            ${CMAKE_CURRENT_BINARY_DIR}/out_metrics_layouts)
-  set_tests_properties(viz.metrics_layouts PROPERTIES TIMEOUT 120
-    ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+  set(data ${PROJECT_SOURCE_DIR}/tests/data)
+  foreach(spec
+      # ASE reads the XYZ trajectories (velocities, species per part, ids);
+      # the header against the names OVITO's importer maps.
+      "ase_reads_trajectories|ase_read_test.py|${data}"
+      # NetCDF read by python3-netcdf4 and ASE's NetCDFTrajectory, to the bits
+      # of --dump-state, and whole across a signal and a resume.
+      "netcdf_trajectories|netcdf_read_test.py|${data}"
+      # The metrics' long layout; the units sidecars of metrics and sweep tables.
+      "metrics_layouts|metrics_layout_test.py|${data}|${PROJECT_SOURCE_DIR}/tests/sweep/data")
+    string(REPLACE "|" ";" parts "${spec}")
+    list(POP_FRONT parts name script)
+    add_test(NAME viz.${name}
+      COMMAND ${SIXMAT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:sixmat>
+              ${parts} ${CMAKE_CURRENT_BINARY_DIR}/out_${name})
+    set_tests_properties(viz.${name} PROPERTIES TIMEOUT 120
+      ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+  endforeach()
 endif()

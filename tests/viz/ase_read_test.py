@@ -26,11 +26,12 @@ usage: ase_read_test.py SIXMAT DATA OUTDIR
 """
 import csv
 import os
-import shutil
 import subprocess
 import sys
 
 import numpy as np
+
+from check_list import check, finish, fresh_folder
 
 try:
     import ase.io
@@ -77,15 +78,7 @@ def ovito_reading(properties):
 
 
 sixmat, data, out = sys.argv[1:4]
-shutil.rmtree(out, ignore_errors=True)
-os.makedirs(out)
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAIL:", what)
+fresh_folder(out)
 
 
 def run(world, folder):
@@ -158,6 +151,4 @@ check(not os.path.exists(os.path.join(out, "every", "worms_terrain.xyz")), "no t
 check(np.array_equal(frames[-1].get_velocities()[:124], final_v),
       "get_velocities() with the terrain in every frame")
 
-if failures:
-    sys.exit(1)
-print("ok")
+finish()

@@ -17,20 +17,13 @@ import csv
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 
+from check_list import check, finish, fresh_folder
+
 sixmat, data, sweep_data, out = sys.argv[1:5]
-shutil.rmtree(out, ignore_errors=True)
-os.makedirs(out)
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAIL:", what)
+fresh_folder(out)
 
 
 world = os.path.join(data, "good_trajectory.toml")
@@ -93,6 +86,4 @@ check(side["world_file"].endswith("roller.toml") and re.fullmatch(r"[0-9a-f]{16}
 check({c["name"]: c["unit"] for c in side["columns"]}["end_step"] == "steps", "end_step in steps")
 check(side["time_step"] > 0, "the sweep world's time step")
 
-if failures:
-    sys.exit(1)
-print("ok")
+finish()

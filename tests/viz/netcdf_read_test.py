@@ -20,7 +20,6 @@ usage: netcdf_read_test.py SIXMAT DATA OUTDIR
 """
 import csv
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -28,7 +27,10 @@ import time
 
 import numpy as np
 
+from check_list import check, finish, fresh_folder
+
 try:
+    import ase.io
     import netCDF4
     from ase.io.netcdftrajectory import NetCDFTrajectory
 except ImportError:
@@ -36,15 +38,7 @@ except ImportError:
     sys.exit(1)
 
 sixmat, data, out = sys.argv[1:4]
-shutil.rmtree(out, ignore_errors=True)
-os.makedirs(out)
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-        print("FAIL:", what)
+fresh_folder(out)
 
 
 def dump_of(path):
@@ -95,7 +89,6 @@ check(t.shape == (3600, 3), "the terrain once, 3600 particles")
 # trajectory's terrain file (%.10g).
 subprocess.run([sixmat, "run", os.path.join(data, "good_trajectory.toml"), "--out", os.path.join(out, "xyz"),
                 "--quiet", "--steps", "0"], check=True)
-import ase.io  # noqa: E402 (after the check that ASE is there)
 road = ase.io.read(os.path.join(out, "xyz", "worms_terrain.xyz"))
 check(np.allclose(t[:], road.get_positions(), rtol=1e-9, atol=1e-9), "the terrain's positions")
 check(list(nc.variables["terrain_id"][:]) == list(range(124, 3724)), "terrain ids follow the moving ones")
@@ -179,6 +172,4 @@ check(header > 0 and cut_size - frames * record == header,
       "the interrupted file is its header and %d whole records (%d bytes)" % (frames, cut_size))
 print("resumed to step %d: %d frames, the file identical to a straight run's" % (stopped + 55, straight_frames))
 
-if failures:
-    sys.exit(1)
-print("ok")
+finish()
