@@ -20,6 +20,7 @@ usage: netcdf_read_test.py SIXMAT DATA OUTDIR
 """
 import csv
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -150,6 +151,22 @@ nc.close()
 cut_size = os.path.getsize(traj_file)
 print("interrupted after step %d: %d whole frames, the last at step %d" % (stopped, frames, last_step))
 check(last_step == stopped, "the closing frame is the step the run stopped at")
+# Copies to resume from later: one with other bytes in a frame (refused),
+# one whose header counts another number of frames (the count is the one
+# place a NetCDF trajectory changes in place: the resume sets it back).
+for name in ("tampered", "recounted"):
+    shutil.copytree(cut, os.path.join(out, name))
+    shutil.copy(ckpt, os.path.join(out, name + ".ckpt"))
+record = 8 + 8 + 2 * 24 * atoms + 24 + 24 + 4 * atoms  # time, step, coordinates, velocities, cell, id
+at = cut_size - 3 * record  # a frame before the checkpoint's (the last, a closing frame, is cut anyway)
+with open(os.path.join(out, "tampered", "worm.nc"), "r+b") as f:
+    f.seek(at)
+    byte = f.read(1)
+    f.seek(at)
+    f.write(bytes([byte[0] ^ 1]))
+with open(os.path.join(out, "recounted", "worm.nc"), "r+b") as f:
+    f.seek(4)
+    f.write((7).to_bytes(4, "big"))
 subprocess.run([sixmat, "resume", ckpt, "--more-steps", "55", "--quiet", "--out", cut, "--dump-state",
                 os.path.join(out, "resumed.csv")], check=True)
 straight = os.path.join(out, "straight")
@@ -158,10 +175,17 @@ subprocess.run([sixmat, "run", world, "--out", straight, "--quiet", "--steps", s
 with open(traj_file, "rb") as a, open(os.path.join(straight, "worm.nc"), "rb") as b:
     resumed_bytes, straight_bytes = a.read(), b.read()
 check(resumed_bytes == straight_bytes, "the resumed NetCDF trajectory equals the straight run's, byte for byte")
-record = 8 + 8 + 2 * 24 * atoms + 24 + 24 + 4 * atoms  # time, step, coordinates, velocities, cell, id
 nc = netCDF4.Dataset(os.path.join(straight, "worm.nc"))
 straight_frames = len(nc.dimensions["frame"])
 nc.close()
+bad = subprocess.run([sixmat, "resume", os.path.join(out, "tampered.ckpt"), "--more-steps", "55", "--quiet",
+                      "--out", os.path.join(out, "tampered")], capture_output=True, text=True)
+check(bad.returncode == 2 and "its contents differ" in bad.stderr,
+      "a trajectory with other bytes is refused: %s" % bad.stderr.strip())
+subprocess.run([sixmat, "resume", os.path.join(out, "recounted.ckpt"), "--more-steps", "55", "--quiet",
+                "--out", os.path.join(out, "recounted")], check=True)
+with open(os.path.join(out, "recounted", "worm.nc"), "rb") as f:
+    check(f.read() == straight_bytes, "a recounted header is set back: the file equals the straight run's")
 # Both files are the same header and whole records: what is left after the
 # records the header counts is the header, equal in both.
 header = len(straight_bytes) - straight_frames * record
