@@ -57,14 +57,17 @@ std::string sidecar_json(const TableSidecar& s) {
                 static_cast<unsigned long long>(fnv1a(s.world_text.data(), s.world_text.size())));
   char step[40];
   std::snprintf(step, sizeof step, "%.17g", s.time_step);
-  std::string out = "{\n  \"table\": " + json_string(s.table) + ",\n  \"layout\": " + json_string(s.layout) +
+  std::string out = "{\n  \"table\": " + json_string(s.table) +
+                    ",\n  \"layout\": " + json_string(s.layout) +
                     ",\n  \"sixmat_version\": " + json_string(SIXMAT_VERSION) +
-                    ",\n  \"world_file\": " + json_string(s.world_file) + ",\n  \"world_fnv1a\": \"" + hash +
-                    "\",\n  \"time_step\": " + step + ",\n  \"units\": \"model units (docs/model.md 1.6): "
+                    ",\n  \"world_file\": " + json_string(s.world_file) +
+                    ",\n  \"world_fnv1a\": \"" + hash + "\",\n  \"time_step\": " + step +
+                    ",\n  \"units\": \"model units (docs/model.md 1.6): "
                     "length = particle radius, time = model time unit\",\n  \"columns\": [";
   for (std::size_t k = 0; k < s.columns.size(); ++k) {
     out += (k ? ",\n    " : "\n    ");
-    out += "{\"name\": " + json_string(s.columns[k].name) + ", \"unit\": " + json_string(s.columns[k].unit) + "}";
+    out += "{\"name\": " + json_string(s.columns[k].name) +
+           ", \"unit\": " + json_string(s.columns[k].unit) + "}";
   }
   out += s.columns.empty() ? "]\n}\n" : "\n  ]\n}\n";
   return out;

@@ -43,7 +43,8 @@ char* put_text(char* at, std::string_view s) {
 
 void write_all(std::FILE* f, const std::string& bytes, const std::filesystem::path& file) {
   if (std::fwrite(bytes.data(), 1, bytes.size(), f) != bytes.size() || std::fflush(f) != 0) {
-    throw std::runtime_error(file.string() + ": writing the trajectory failed: " + std::strerror(errno));
+    throw std::runtime_error(file.string() +
+                             ": writing the trajectory failed: " + std::strerror(errno));
   }
 }
 
@@ -55,7 +56,8 @@ std::filesystem::path trajectory_terrain_file(const std::filesystem::path& file)
 
 bool is_netcdf_trajectory(const std::filesystem::path& file) { return is_netcdf_name(file); }
 
-static_assert(kNetcdfFrameCountAt == kNetcdfRecordsAt && kNetcdfFrameCountSize == kNetcdfRecordsSize);
+static_assert(kNetcdfFrameCountAt == kNetcdfRecordsAt &&
+              kNetcdfFrameCountSize == kNetcdfRecordsSize);
 
 void set_netcdf_trajectory_frames(int fd, std::int64_t frames, const std::string& shown) {
   set_netcdf_frames(fd, frames, shown);
@@ -74,15 +76,16 @@ TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& file, Trajectory
       frames_(frames_written) {
   if (netcdf_) return;  // opened with the first frame, which gives its layout
   out_ = std::fopen(file.c_str(), frames_written > 0 ? "ab" : "wb");
-  if (!out_) throw std::runtime_error(file.string() + ": cannot write trajectory: " + std::strerror(errno));
+  if (!out_)
+    throw std::runtime_error(file.string() + ": cannot write trajectory: " + std::strerror(errno));
 }
 
-TrajectoryWriter::TrajectoryWriter(int fd, const std::filesystem::path& file, bool terrain_every_frame,
-                                   int frames_written)
+TrajectoryWriter::TrajectoryWriter(int fd, const std::filesystem::path& file,
+                                   bool terrain_every_frame, int frames_written)
     : TrajectoryWriter(fd, file, TrajectoryOptions{terrain_every_frame, false}, frames_written) {}
 
-TrajectoryWriter::TrajectoryWriter(int fd, const std::filesystem::path& file, TrajectoryOptions options,
-                                   int frames_written)
+TrajectoryWriter::TrajectoryWriter(int fd, const std::filesystem::path& file,
+                                   TrajectoryOptions options, int frames_written)
     : file_(file),
       terrain_file_(trajectory_terrain_file(file)),
       options_(options),
@@ -122,7 +125,8 @@ const TrajectoryWriter::Parts& TrajectoryWriter::parts(const Simulation& sim) {
   }
   if (n > moving) {
     p->names.push_back("terrain");
-    for (int g = moving; g < n; ++g) p->type[static_cast<std::size_t>(g)] = static_cast<int>(p->names.size());
+    for (int g = moving; g < n; ++g)
+      p->type[static_cast<std::size_t>(g)] = static_cast<int>(p->names.size());
   }
   parts_ = std::move(p);
   return *parts_;
@@ -183,8 +187,9 @@ void append_rows(std::string& out, const Simulation& sim, const std::vector<int>
 
 std::string comment_line(const Simulation& sim, const char* terrain) {
   char line[160];
-  std::snprintf(line, sizeof line, " step=%lld time=%.17g terrain=%s", static_cast<long long>(sim.step_count()),
-                sim.step_count() * sim.time_step(), terrain);
+  std::snprintf(line, sizeof line, " step=%lld time=%.17g terrain=%s",
+                static_cast<long long>(sim.step_count()), sim.step_count() * sim.time_step(),
+                terrain);
   return kProperties + std::string(line);
 }
 
@@ -197,8 +202,8 @@ void TrajectoryWriter::write_terrain_file(const Simulation& sim) {
   append_rows(text, sim, pt.type, pt.names, sim.moving(), sim.particles());
   std::FILE* f = std::fopen(terrain_file_.c_str(), "wb");
   if (!f) {
-    throw std::runtime_error(terrain_file_.string() + ": cannot write the trajectory's terrain: " +
-                             std::strerror(errno));
+    throw std::runtime_error(terrain_file_.string() +
+                             ": cannot write the trajectory's terrain: " + std::strerror(errno));
   }
   try {
     write_all(f, text, terrain_file_);
@@ -207,8 +212,8 @@ void TrajectoryWriter::write_terrain_file(const Simulation& sim) {
     throw;
   }
   if (std::fclose(f) != 0) {
-    throw std::runtime_error(terrain_file_.string() + ": writing the trajectory's terrain failed: " +
-                             std::strerror(errno));
+    throw std::runtime_error(terrain_file_.string() +
+                             ": writing the trajectory's terrain failed: " + std::strerror(errno));
   }
   wrote_terrain_ = true;
 }
@@ -257,7 +262,8 @@ void TrajectoryWriter::write_frame(const Simulation& sim) {
       velocities_.resize(3 * static_cast<std::size_t>(count), 0.0);
       v = velocities_.data();
     }
-    nc_->write_frame(sim.step_count(), sim.step_count() * sim.time_step(), sim.positions().data(), v);
+    nc_->write_frame(sim.step_count(), sim.step_count() * sim.time_step(), sim.positions().data(),
+                     v);
     ++frames_;
     return;
   }

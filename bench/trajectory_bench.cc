@@ -26,7 +26,8 @@ struct Figures {
   double bytes = 0;        // per frame
 };
 
-void measure(const sixmat::Simulation& sim, const std::filesystem::path& file, int frames, Figures& f) {
+void measure(const sixmat::Simulation& sim, const std::filesystem::path& file, int frames,
+             Figures& f) {
   std::filesystem::remove(file);
   sixmat::TrajectoryWriter w(file, sixmat::TrajectoryOptions{});
   w.write_frame(sim);  // the header and the terrain, once: not a frame's cost
@@ -42,14 +43,15 @@ void measure(const sixmat::Simulation& sim, const std::filesystem::path& file, i
 
 int main(int argc, char** argv) {
   const std::filesystem::path world =
-      argc > 1 ? std::filesystem::path(argv[1]) : std::filesystem::path(SIXMAT_WORLDS_DIR) / "crowd_100.toml";
+      argc > 1 ? std::filesystem::path(argv[1])
+               : std::filesystem::path(SIXMAT_WORLDS_DIR) / "crowd_100.toml";
   const int frames = argc > 2 ? std::max(1, std::atoi(argv[2])) : 20;
   sixmat::LoadOptions o;
   o.threads = 1;
   sixmat::Simulation sim = sixmat::Simulation::load(world, o);
   sim.step(20);  // moving: velocities and positions of every digit
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("sixmat_trajectory_bench_" + std::to_string(::getpid()));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("sixmat_trajectory_bench_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   Figures xyz, nc;
   const std::string only = argc > 3 ? argv[3] : "";  // "xyz" or "nc": one format, for a profile
@@ -58,12 +60,15 @@ int main(int argc, char** argv) {
     if (only != "xyz") measure(sim, dir / "frames.nc", frames, nc);
   }
   std::filesystem::remove_all(dir);
-  std::printf("| %s: %d moving particles, %d frames, best of 3 | XYZ | NetCDF float64 | NetCDF / XYZ |\n",
-              world.filename().c_str(), sim.moving(), frames);
+  std::printf(
+      "| %s: %d moving particles, %d frames, best of 3 | XYZ | NetCDF float64 | NetCDF / XYZ |\n",
+      world.filename().c_str(), sim.moving(), frames);
   std::printf("|---|---|---|---|\n");
   std::printf("| ms per frame | %.3f | %.3f | %.1f%% |\n", xyz.seconds * 1e3, nc.seconds * 1e3,
               100.0 * nc.seconds / xyz.seconds);
-  std::printf("| bytes per frame | %.0f | %.0f | %.1f%% |\n", xyz.bytes, nc.bytes, 100.0 * nc.bytes / xyz.bytes);
-  std::printf("| bytes per particle-frame | %.1f | %.1f | |\n", xyz.bytes / sim.moving(), nc.bytes / sim.moving());
+  std::printf("| bytes per frame | %.0f | %.0f | %.1f%% |\n", xyz.bytes, nc.bytes,
+              100.0 * nc.bytes / xyz.bytes);
+  std::printf("| bytes per particle-frame | %.1f | %.1f | |\n", xyz.bytes / sim.moving(),
+              nc.bytes / sim.moving());
   return 0;
 }

@@ -53,7 +53,8 @@ NetcdfTrajectory::NetcdfTrajectory(const std::string& open_as, const std::string
                                    NetcdfLayout layout, int frames_written)
     : shown_(shown), layout_(std::move(layout)), frames_(frames_written) {
   if (layout_.atoms <= 0) {
-    throw std::runtime_error(shown_ + ": a NetCDF trajectory needs moving particles; the world has none");
+    throw std::runtime_error(shown_ +
+                             ": a NetCDF trajectory needs moving particles; the world has none");
   }
   ids_.resize(static_cast<std::size_t>(layout_.atoms));
   for (int a = 0; a < layout_.atoms; ++a) ids_[static_cast<std::size_t>(a)] = a;
@@ -63,14 +64,25 @@ NetcdfTrajectory::NetcdfTrajectory(const std::string& open_as, const std::string
   const int io = layout_.atoms >= kDirectAtoms ? NC_SHARE : 0;
   if (frames_written == 0) {
     std::size_t chunk = kChunkBytes;
-    check(nc__create(open_as.c_str(), NC_CLOBBER | NC_64BIT_OFFSET | io, 0, &chunk, &ncid_), "cannot write trajectory");
-    define();
+    check(nc__create(open_as.c_str(), NC_CLOBBER | NC_64BIT_OFFSET | io, 0, &chunk, &ncid_),
+          "cannot write trajectory");
   } else {
     std::size_t chunk = kChunkBytes;
-    check(nc__open(open_as.c_str(), NC_WRITE | io, &chunk, &ncid_), "cannot open the trajectory to continue");
-    int old = 0;
-    check(nc_set_fill(ncid_, NC_NOFILL, &old), "cannot open the trajectory to continue");
-    find_variables();
+    check(nc__open(open_as.c_str(), NC_WRITE | io, &chunk, &ncid_),
+          "cannot open the trajectory to continue");
+  }
+  try {
+    if (frames_written == 0) {
+      define();
+    } else {
+      int old = 0;
+      check(nc_set_fill(ncid_, NC_NOFILL, &old), "cannot open the trajectory to continue");
+      find_variables();
+    }
+  } catch (...) {
+    nc_close(ncid_);  // no destructor runs for a constructor that throws
+    ncid_ = -1;
+    throw;
   }
 }
 
@@ -79,7 +91,8 @@ NetcdfTrajectory::~NetcdfTrajectory() {
 }
 
 void NetcdfTrajectory::check(int status, const char* what) const {
-  if (status != NC_NOERR) throw std::runtime_error(shown_ + ": " + what + ": " + nc_strerror(status));
+  if (status != NC_NOERR)
+    throw std::runtime_error(shown_ + ": " + what + ": " + nc_strerror(status));
 }
 
 void NetcdfTrajectory::define() {
@@ -99,15 +112,18 @@ void NetcdfTrajectory::define() {
   if (s == NC_NOERR) s = nc_def_dim(ncid_, "cell_spatial", 3, &cell_spatial);
   if (s == NC_NOERR) s = nc_def_dim(ncid_, "cell_angular", 3, &cell_angular);
   if (s == NC_NOERR) s = nc_def_dim(ncid_, "label", 5, &label);
-  if (s == NC_NOERR) s = nc_def_dim(ncid_, "type", std::max<std::size_t>(1, l.type_names.size()), &type);
+  if (s == NC_NOERR)
+    s = nc_def_dim(ncid_, "type", std::max<std::size_t>(1, l.type_names.size()), &type);
   if (s == NC_NOERR) s = nc_def_dim(ncid_, "name_length", width, &name_length);
-  if (s == NC_NOERR && !l.entity_names.empty()) s = nc_def_dim(ncid_, "entity", l.entity_names.size(), &entity);
-  if (s == NC_NOERR && terrain > 0) s = nc_def_dim(ncid_, "terrain_atom", static_cast<std::size_t>(terrain), &terrain_atom);
+  if (s == NC_NOERR && !l.entity_names.empty())
+    s = nc_def_dim(ncid_, "entity", l.entity_names.size(), &entity);
+  if (s == NC_NOERR && terrain > 0)
+    s = nc_def_dim(ncid_, "terrain_atom", static_cast<std::size_t>(terrain), &terrain_atom);
   check(s, fail);
 
   const nc_type real = l.single_precision ? NC_FLOAT : NC_DOUBLE;
-  int v_spatial = 0, v_cell_spatial = 0, v_cell_angular = 0, v_types = 0, v_entity_id = 0, v_type_name = 0,
-      v_entity_name = -1, v_terrain = -1, v_terrain_types = -1, v_terrain_id = -1;
+  int v_spatial = 0, v_cell_spatial = 0, v_cell_angular = 0, v_types = 0, v_entity_id = 0,
+      v_type_name = 0, v_entity_name = -1, v_terrain = -1, v_terrain_types = -1, v_terrain_id = -1;
   auto def = [&](const char* name, nc_type t, std::initializer_list<int> dims, int& id) {
     const std::vector<int> d(dims);
     if (s == NC_NOERR) s = nc_def_var(ncid_, name, t, static_cast<int>(d.size()), d.data(), &id);
@@ -147,7 +163,8 @@ void NetcdfTrajectory::define() {
   put_text(ncid_, cell_lengths_, "units", "angstrom", s);
   put_text(ncid_, cell_angles_, "units", "degree", s);
   put_text(ncid_, v_types, "long_name", "part type (type_name names it)", s);
-  put_text(ncid_, v_entity_id, "long_name", "entity index (entity_name names it); -1 for terrain", s);
+  put_text(ncid_, v_entity_id, "long_name", "entity index (entity_name names it); -1 for terrain",
+           s);
   if (terrain > 0) put_text(ncid_, v_terrain, "units", "angstrom", s);
   check(s, fail);
   check(nc_enddef(ncid_), fail);
@@ -183,9 +200,13 @@ void NetcdfTrajectory::find_variables() {
   if (s == NC_NOERR) s = nc_inq_dimlen(ncid_, atom, &atoms);
   if (s == NC_NOERR) s = nc_inq_dimid(ncid_, "frame", &frame);
   if (s == NC_NOERR) s = nc_inq_dimlen(ncid_, frame, &frames);
-  for (auto [name, id] : {std::pair{"time", &time_}, {"step", &step_}, {"coordinates", &coordinates_},
-                          {"velocities", &velocities_}, {"cell_lengths", &cell_lengths_},
-                          {"cell_angles", &cell_angles_}, {"id", &id_}}) {
+  for (auto [name, id] : {std::pair{"time", &time_},
+                          {"step", &step_},
+                          {"coordinates", &coordinates_},
+                          {"velocities", &velocities_},
+                          {"cell_lengths", &cell_lengths_},
+                          {"cell_angles", &cell_angles_},
+                          {"id", &id_}}) {
     if (s == NC_NOERR) s = nc_inq_varid(ncid_, name, id);
   }
   nc_type real = NC_NAT;
@@ -193,14 +214,14 @@ void NetcdfTrajectory::find_variables() {
   check(s, fail);
   if (atoms != static_cast<std::size_t>(layout_.atoms) ||
       real != (layout_.single_precision ? NC_FLOAT : NC_DOUBLE)) {
-    throw std::runtime_error(shown_ + ": " + fail + " (" + std::to_string(atoms) + " particles of " +
-                             (real == NC_FLOAT ? "float32" : "float64") + ", the run has " +
-                             std::to_string(layout_.atoms) + " of " +
+    throw std::runtime_error(shown_ + ": " + fail + " (" + std::to_string(atoms) +
+                             " particles of " + (real == NC_FLOAT ? "float32" : "float64") +
+                             ", the run has " + std::to_string(layout_.atoms) + " of " +
                              (layout_.single_precision ? "float32" : "float64") + ")");
   }
   if (frames != static_cast<std::size_t>(frames_)) {
-    throw std::runtime_error(shown_ + ": holds " + std::to_string(frames) + " frames where the run continues after " +
-                             std::to_string(frames_));
+    throw std::runtime_error(shown_ + ": holds " + std::to_string(frames) +
+                             " frames where the run continues after " + std::to_string(frames_));
   }
 }
 
@@ -241,13 +262,15 @@ void set_netcdf_frames(int fd, std::int64_t frames, const std::string& shown) {
     got = ::pread(fd, magic, sizeof magic, 0);
   } while (got < 0 && errno == EINTR);
   if (got != 4 || std::memcmp(magic, "CDF\x02", 4) != 0) {
-    throw std::runtime_error(shown + ": is no 64-bit offset NetCDF file; cannot set its frame count");
+    throw std::runtime_error(shown +
+                             ": is no 64-bit offset NetCDF file; cannot set its frame count");
   }
   if (frames < 0 || frames > std::numeric_limits<std::int32_t>::max()) {
     throw std::runtime_error(shown + ": frame count " + std::to_string(frames) + " out of range");
   }
   const auto f = static_cast<std::uint32_t>(frames);
-  const unsigned char be[4] = {static_cast<unsigned char>(f >> 24), static_cast<unsigned char>(f >> 16),
+  const unsigned char be[4] = {static_cast<unsigned char>(f >> 24),
+                               static_cast<unsigned char>(f >> 16),
                                static_cast<unsigned char>(f >> 8), static_cast<unsigned char>(f)};
   ssize_t put = 0;
   do {

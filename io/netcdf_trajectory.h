@@ -27,11 +27,11 @@ namespace sixmat {
 
 /// What a trajectory holds besides its frames; fixed for a run.
 struct NetcdfLayout {
-  int atoms = 0;                         // particles in every frame
-  bool single_precision = false;         // float32 coordinates and velocities
-  std::vector<int> types;                // atom_types (atoms), from 1
-  std::vector<int> entity_ids;           // entity_id (atoms), -1 for terrain
-  std::vector<std::string> type_names;   // type k + 1 is type_names[k]
+  int atoms = 0;                        // particles in every frame
+  bool single_precision = false;        // float32 coordinates and velocities
+  std::vector<int> types;               // atom_types (atoms), from 1
+  std::vector<int> entity_ids;          // entity_id (atoms), -1 for terrain
+  std::vector<std::string> type_names;  // type k + 1 is type_names[k]
   std::vector<std::string> entity_names;
   std::vector<double> terrain_positions;  // 3 x terrain particles, written once
   std::vector<int> terrain_types;
