@@ -7,12 +7,12 @@ arrays, checkpoint it, and write entities in Python (docs/python.md).
     print(w.entity("roller").centroid)
 """
 from ._support import ClosedError, Diverged, Error, Param, PythonEntity, WorldError
-from ._core import (Entity, StepContext, TerrainQueries, World, WorldState, plugin_search_path, plugins,
-                    version)
+from ._core import (Entity, StepContext, TerrainQueries, Trajectory, World, WorldState, plugin_search_path,
+                    plugins, version)
 
 __version__ = version()
 
 __all__ = [
-    "World", "Entity", "StepContext", "WorldState", "TerrainQueries", "PythonEntity", "Param",
+    "World", "Entity", "StepContext", "WorldState", "TerrainQueries", "Trajectory", "PythonEntity", "Param",
     "Error", "WorldError", "Diverged", "ClosedError", "plugins", "plugin_search_path", "version",
 ]

@@ -9,6 +9,7 @@
 #include "errors.h"
 #include "python_entity.h"
 #include "terrain_view.h"
+#include "trajectory.h"
 #include "world.h"
 
 namespace py = pybind11;
@@ -50,6 +51,7 @@ PYBIND11_MODULE(_core, m) {
   bind_step_context(m);
   bind_entity_handle(m);
   bind_world(m);
+  bind_trajectory(m);
   m.def("plugins",
         [](const py::object& plugin_path) {
           const std::vector<std::filesystem::path> extra = paths_of(plugin_path);
