@@ -33,7 +33,7 @@ void put_text(int ncid, int var, const char* name, const std::string& text, int&
 std::vector<char> name_table(const std::vector<std::string>& names, std::size_t width) {
   std::vector<char> out(names.size() * width, '\0');
   for (std::size_t k = 0; k < names.size(); ++k) {
-    std::copy_n(names[k].begin(), std::min(width, names[k].size()), out.begin() + k * width);
+    std::copy_n(names[k].data(), std::min(width, names[k].size()), out.data() + k * width);
   }
   return out;
 }
