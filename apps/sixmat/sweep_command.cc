@@ -16,6 +16,7 @@
 #include "sweep_outputs.h"
 #include "sweep_plot.h"
 #include "sweep_runner.h"
+#include "sixmat/table_sidecar.h"
 
 namespace sixmat::cli {
 
@@ -109,9 +110,13 @@ void check_output_names(const sweep::SweepSpec& spec, const OutputFolder& folder
 }
 
 // The world of run 0 gives the columns; when it does not load, the base world.
-std::vector<std::string> probe_columns(const sweep::RunSetup& setup, int& threads) {
+// `world_text` and `time_step` are that world's, for the table's sidecar.
+std::vector<std::string> probe_columns(const sweep::RunSetup& setup, int& threads, std::string& world_text,
+                                       double& time_step) {
   auto columns = [&](const Simulation& sim) {
     if (threads == 0) threads = sim.threads();  // the world's own choice
+    world_text = sim.text();
+    time_step = sim.time_step();
     return sweep::record_columns(*setup.spec, sim);
   };
   try {
@@ -144,12 +149,17 @@ int sweep_root(Plan& plan, const Args& args, const std::function<long long(const
   std::unique_ptr<OutputFolder> dumps;
   if (args.value("dump-dir")) dumps = std::make_unique<OutputFolder>(*args.value("dump-dir"), allow_any);
   int threads = spec.threads;
-  std::vector<std::string> recorded = probe_columns(plan.setup, threads);
+  std::string world_text;
+  double time_step = 0.0;
+  std::vector<std::string> recorded = probe_columns(plan.setup, threads, world_text, time_step);
   const sweep::Table table(spec, recorded);
   check_columns(spec, table);
   plan.setup.threads = std::max(1, threads);
   plan.workers = std::max(1, plan.jobs / plan.setup.threads);
   SweepOutputs outputs(table, folder, spec.table, dumps.get(), plan.total, !quiet);
+  // The sidecar beside the table, under --out as the table is (OutputFolder: no link followed).
+  folder.write_file(spec.table + ".json",
+                    table.sidecar(outputs.table_file().filename().string(), world_text, time_step));
   install_interrupt_handlers();
   sweep::Hooks hooks;
   hooks.stop = [] { return interrupt_requested(); };
@@ -158,7 +168,7 @@ int sweep_root(Plan& plan, const Args& args, const std::function<long long(const
   const long long handed = run(hooks);
   const std::vector<sweep::RunResult>& rows = outputs.finish();
   const bool interrupted = handed < plan.total || static_cast<long long>(rows.size()) < plan.total;
-  std::vector<std::string> wrote = {outputs.table_file().string()};
+  std::vector<std::string> wrote = {outputs.table_file().string(), sidecar_file(outputs.table_file()).string()};
   int status = interrupted ? kInterrupted : kOk;
   for (const sweep::PlotSpec& p : spec.plots) {
     try {
