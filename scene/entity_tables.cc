@@ -1,6 +1,13 @@
 #include "entity_tables.h"
 
+#include "core/initial_motion.h"
+
 namespace sixmat {
+
+std::uint64_t replica_jitter_seed(std::uint64_t seed, long long copy) {
+  const std::uint64_t first = SplitMix64(seed).next();
+  return SplitMix64(first ^ static_cast<std::uint64_t>(copy)).next();
+}
 
 void read_replicate(TomlReader& in, const toml::node& n, EntityTable& e) {
   e.replicate_at = in.place(n);
@@ -80,7 +87,7 @@ void expand_entities(TomlReader& in, const std::vector<EntityTable>& tables, con
           copy.name = c.name + "_" + std::to_string(k);
           copy.replica = k;
           copy.replicas_left = e.copies() - k;
-          copy.initial.jitter_seed = c.initial.jitter_seed + static_cast<std::uint64_t>(k);  // each copy its own draws
+          copy.initial.jitter_seed = replica_jitter_seed(c.initial.jitter_seed, k);
           copy.placement.position += Eigen::Vector3d(ix * e.offset[0], iy * e.offset[1], iz * e.offset[2]);
           out.push_back(std::move(copy));
         }

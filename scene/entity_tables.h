@@ -3,6 +3,7 @@
 // that a file asking for too many entities makes none.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "toml_values.h"
@@ -20,6 +21,12 @@ struct EntityTable {
   SourcePlace replicate_at;
   long long copies() const { return counts[0] * counts[1] * counts[2]; }  // each <= kMaxReplicas
 };
+
+/// The jitter stream of copy `copy` of a replicate whose `jitter.seed` is
+/// `seed`: h(h(seed) xor copy), h(x) being SplitMix64's first draw from state
+/// x. Mixing both (not seed + copy) keeps one seed's copies off the streams
+/// of the next seed's copies (docs/world_format.md section 2).
+std::uint64_t replica_jitter_seed(std::uint64_t seed, long long copy);
 
 /// Reads `replicate = { count = [nx, ny, nz], offset = [dx, dy, dz] }` into `e`.
 void read_replicate(TomlReader& in, const toml::node& n, EntityTable& e);

@@ -30,7 +30,7 @@ struct InitialDef {
   std::string state_file;  // the --dump-state file, resolved ("" = the plugin's state)
   SourcePlace state_at;    // where `state` was written
   double jitter_position = 0.0, jitter_velocity = 0.0;
-  std::uint64_t jitter_seed = 0;  // copy k of a replicate draws from seed + k
+  std::uint64_t jitter_seed = 0;  // of a replicate's copy: replica_jitter_seed (entity_tables.h)
 };
 
 /// One [[entity]] (after replication: one per copy) or [[terrain]].

@@ -4,11 +4,13 @@
 // jitter's stream the same for a seed on every run and machine.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 
 #include "core/initial_motion.h"
+#include "entity_tables.h"
 #include "scene_test_util.h"
 #include "state_file.h"
 #include "integrators/step.h"
@@ -231,25 +233,61 @@ TEST(Jitter, TheDrawsAreThoseOfTheDocumentedStream) {
 }
 
 TEST(Jitter, CopiesOfAReplicateDrawTheirOwn) {
-  const std::string crowd = R"(
+  const auto crowd = [](int seed) {
+    return R"(
 [[entity]]
 name = "crowd"
 plugin = "inchworm"
 replicate = { count = [2, 1, 1], offset = [0, 0, 0] }
-jitter = { position = 0.1, seed = 5 }
-)";
-  auto w = build(crowd);
+jitter = { position = 0.1, seed = )" +
+           std::to_string(seed) + " }\n";
+  };
+  auto plain = build(R"(
+[[entity]]
+name = "crowd"
+plugin = "inchworm"
+)");
+  auto w = build(crowd(5));
   const EntitySlot &a = w->layout.entities[0], &b = w->layout.entities[1];
   EXPECT_FALSE(same_bits(cols(w->state.p, a), cols(w->state.p, b)));  // at one place, jittered apart
-  // Copy 1 draws from seed 5 + 1: the same as a lone worm of seed 6.
-  const std::string lone = R"(
-[[entity]]
-name = "crowd_1"
-plugin = "inchworm"
-jitter = { position = 0.1, seed = 6 }
-)";
-  auto one = build(lone);
-  EXPECT_TRUE(same_bits(cols(w->state.p, b), cols(one->state.p, one->layout.entities[0])));
+  // Copy k draws from h(h(seed) xor k), h(x) the first draw from state x.
+  const EntitySlot& lone = plain->layout.entities[0];
+  for (int k = 0; k < 2; ++k) {
+    const EntitySlot& copy = w->layout.entities[static_cast<std::size_t>(k)];
+    SplitMix64 rng(SplitMix64(SplitMix64(5).next() ^ static_cast<std::uint64_t>(k)).next());
+    for (int i = 0; i < copy.block.count; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_EQ(w->state.p(c, copy.block.first + i), plain->state.p(c, lone.block.first + i) + rng.symmetric(0.1))
+            << "copy " << k << " particle " << i;
+      }
+      for (int c = 0; c < 3; ++c) rng.symmetric(0.0);  // the velocity's draws, of amplitude 0
+    }
+  }
+  // Seed 5's copy 1 is not seed 6's copy 0 (nor any copy of it).
+  auto next = build(crowd(6));
+  for (const EntitySlot& e : next->layout.entities) EXPECT_FALSE(same_bits(cols(w->state.p, b), cols(next->state.p, e)));
+}
+
+TEST(Jitter, NoTwoSeedCopyPairsShareAStream) {
+  // The streams of seeds 0..63 times copies 0..63 start at 4096 distinct
+  // states, none within the first 1000 draws of another (so no stream is
+  // another's shifted by a few draws, as seed + copy made them).
+  std::vector<std::uint64_t> starts;
+  for (std::uint64_t seed = 0; seed < 64; ++seed) {
+    for (long long k = 0; k < 64; ++k) starts.push_back(replica_jitter_seed(seed, k));
+  }
+  std::sort(starts.begin(), starts.end());
+  EXPECT_EQ(std::adjacent_find(starts.begin(), starts.end()), starts.end());
+  constexpr std::uint64_t kGamma = 0x9e3779b97f4a7c15ULL;  // a stream's state advances by this per draw
+  std::uint64_t inverse = kGamma;  // gamma is odd: Newton's iteration gives its inverse mod 2^64
+  for (int r = 0; r < 6; ++r) inverse *= 2 - kGamma * inverse;
+  ASSERT_EQ(kGamma * inverse, 1u);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    for (std::size_t j = 0; j < starts.size(); ++j) {
+      // (b - a) / gamma below 1000 (mod 2^64): b is a's state that many draws on.
+      if (i != j) ASSERT_GE((starts[j] - starts[i]) * inverse, 1000u) << i << " " << j;
+    }
+  }
 }
 
 TEST(Jitter, Errors) {
