@@ -4,6 +4,7 @@
 #include <set>
 
 #include "plugin_library.h"
+#include "toml_values.h"
 
 namespace sixmat {
 
@@ -32,6 +33,18 @@ void check_keys(const std::string& entity, const std::vector<EntityKey>& keys) {
       }
     }
     if (!(key.min <= key.max)) throw PluginLoadError(where + " '" + key.key + "' has min above max");
+    const std::string range = "[" + shortest_text(key.min) + ", " + shortest_text(key.max) + "]";
+    if ((key.type == ParamType::Number || key.type == ParamType::Integer) &&
+        !(key.default_number >= key.min && key.default_number <= key.max)) {
+      throw PluginLoadError(where + " '" + key.key + "' has the default " + shortest_text(key.default_number) +
+                            ", outside its range " + range);
+    }
+    for (std::size_t j = 0; key.type == ParamType::List && j < key.default_list.size(); ++j) {
+      if (!(key.default_list[j] >= key.min && key.default_list[j] <= key.max)) {
+        throw PluginLoadError(where + " '" + key.key + "' has the default element " + std::to_string(j) + " = " +
+                              shortest_text(key.default_list[j]) + ", outside its range " + range);
+      }
+    }
   }
 }
 

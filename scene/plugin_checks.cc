@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "plugin_errors.h"
+#include "toml_values.h"
 
 namespace sixmat {
 
@@ -114,12 +115,23 @@ void check_param(const Checker& c, const ParamSpec& s, std::uint32_t k, std::set
   if (static_cast<std::uint32_t>(s.type) > static_cast<std::uint32_t>(ParamType::List)) {
     c.refuse(named + " has the unknown type " + std::to_string(static_cast<std::uint32_t>(s.type)));
   }
-  if (std::isnan(s.min) || std::isnan(s.max) || s.min > s.max) {
-    c.refuse(named + " has the range [" + std::to_string(s.min) + ", " + std::to_string(s.max) + "]");
-  }
+  const std::string range = "[" + shortest_text(s.min) + ", " + shortest_text(s.max) + "]";
+  if (std::isnan(s.min) || std::isnan(s.max) || s.min > s.max) c.refuse(named + " has the range " + range);
   if ((s.type == ParamType::Number || s.type == ParamType::Integer || s.type == ParamType::Boolean) &&
       !std::isfinite(s.default_number)) {
     c.refuse(named + " has a default that is not a finite number");
+  }
+  // A default is a value like any other: a world that leaves the key out
+  // must not get what the same world writing it would be refused.
+  const std::string def = shortest_text(s.default_number);
+  if ((s.type == ParamType::Number || s.type == ParamType::Integer) && (s.default_number < s.min || s.default_number > s.max)) {
+    c.refuse(named + " has the default " + def + ", outside its range " + range);
+  }
+  if (s.type == ParamType::Integer && std::floor(s.default_number) != s.default_number) {
+    c.refuse(named + " has the default " + def + ", which is not a whole number");
+  }
+  if (s.type == ParamType::Boolean && s.default_number != 0.0 && s.default_number != 1.0) {
+    c.refuse(named + " has the default " + def + ", neither 0 (false) nor 1 (true)");
   }
   c.optional_text(s.default_string, kMaxPluginText, named + "'s default string");
   c.optional_text(s.choices, kMaxPluginText, named + "'s choices");
@@ -135,6 +147,12 @@ void check_param(const Checker& c, const ParamSpec& s, std::uint32_t k, std::set
       std::vector<double> list(s.list_length);
       if (!copy_all(list.data(), s.default_list, list.size() * sizeof(double))) {
         c.refuse(named + "'s default list points to memory that cannot be read");
+      }
+      for (std::size_t k = 0; k < list.size(); ++k) {
+        if (!(list[k] >= s.min && list[k] <= s.max)) {
+          c.refuse(named + " has the default element " + std::to_string(k) + " = " + shortest_text(list[k]) +
+                   ", outside its range " + range);
+        }
       }
     }
   }

@@ -1,5 +1,6 @@
 #include "toml_values.h"
 
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -7,19 +8,22 @@
 namespace sixmat {
 
 namespace {
-std::string format_number(double x) {
-  std::ostringstream os;
-  os.precision(15);
-  os << x;
-  return os.str();
-}
 std::string range_text(double lo, double hi) {
   if (std::isinf(hi) && std::isinf(lo)) return "any finite number";
-  if (std::isinf(hi)) return "at least " + format_number(lo);
-  if (std::isinf(lo)) return "at most " + format_number(hi);
-  return "between " + format_number(lo) + " and " + format_number(hi);
+  if (std::isinf(hi)) return "at least " + shortest_text(lo);
+  if (std::isinf(lo)) return "at most " + shortest_text(hi);
+  return "between " + shortest_text(lo) + " and " + shortest_text(hi);
 }
 }  // namespace
+
+std::string shortest_text(double x) {
+  char buf[64];
+  // Whole numbers in full (1000000000000, not 1e+12); the rest shortest.
+  const bool whole = std::isfinite(x) && std::floor(x) == x && std::fabs(x) < 1e16;
+  const auto [end, ec] = whole ? std::to_chars(buf, buf + sizeof buf, x, std::chars_format::fixed)
+                               : std::to_chars(buf, buf + sizeof buf, x);
+  return ec == std::errc() ? std::string(buf, end) : std::string("?");
+}
 
 std::string shown(const std::string& s) {
   constexpr std::size_t kShown = 60;
@@ -91,11 +95,11 @@ std::optional<double> TomlReader::number(const toml::node& node, const std::stri
     return std::nullopt;
   }
   if (!std::isfinite(x)) {
-    errors_.add(place(node), "'" + key + "' must be a finite number, not " + format_number(x));
+    errors_.add(place(node), "'" + key + "' must be a finite number, not " + shortest_text(x));
     return std::nullopt;
   }
   if (x < lo || x > hi) {
-    errors_.add(place(node), "'" + key + "' = " + format_number(x) + " is out of range: it must be " +
+    errors_.add(place(node), "'" + key + "' = " + shortest_text(x) + " is out of range: it must be " +
                                  range_text(lo, hi));
     return std::nullopt;
   }
@@ -105,7 +109,7 @@ std::optional<double> TomlReader::number(const toml::node& node, const std::stri
 std::optional<double> TomlReader::positive(const toml::node& node, const std::string& key, double hi) {
   auto x = number(node, key, -std::numeric_limits<double>::infinity(), hi);
   if (x && !(*x > 0.0)) {
-    errors_.add(place(node), "'" + key + "' must be positive, not " + format_number(*x));
+    errors_.add(place(node), "'" + key + "' must be positive, not " + shortest_text(*x));
     return std::nullopt;
   }
   return x;

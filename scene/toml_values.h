@@ -13,6 +13,10 @@
 
 namespace sixmat {
 
+/// The shortest text that reads back to the same double (0.24999999999999997,
+/// not 0.25), so a message never shows a value inside a range it is outside.
+std::string shortest_text(double x);
+
 class TomlReader {
  public:
   TomlReader(std::string file, ErrorList& errors) : file_(std::move(file)), errors_(errors) {}

@@ -180,6 +180,13 @@ TEST(OverrideErrors, ValuesMeetTheFilesChecks) {
   expect_message(kTwoEntities, {{"entity.roller.rim", "bogus"}},
                  "--set entity.roller.rim=bogus: 'rim' = \"bogus\" is not one of: paper,distinct");
   expect_message(kTwoEntities, {{"entity.worm.damping", "1.5"}}, "--set entity.worm.damping=1.5: 'damping' = 1.5 is out of range");
+  // The value as it reads back, never rounded into the range it is outside.
+  expect_message(kTwoEntities, {{"entity.worm.damping", "1.0000000000000002"}},
+                 "'damping' = 1.0000000000000002 is out of range: it must be between 0 and 1");
+  expect_message(kTwoEntities, {{"entity.worm.muscle", "-0.000000000000001"}},
+                 "'muscle' = -1e-15 is out of range: it must be between 0 and 10");
+  expect_message(kTwoEntities, {{"entity.worm.bond_range", "0.39999999999999997"}},
+                 "'bond_range' = 0.39999999999999997 is out of range: it must be between 0.4 and 20");
   expect_message(kTwoEntities, {{"entity.roller.velocity", "[0, 0, \"a\"]"}},
                  "--set entity.roller.velocity=[0, 0, \"a\"]: 'velocity[2]' must be a number, not a string");
 }
