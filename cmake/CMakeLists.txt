@@ -15,6 +15,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sixmatConfigVersion
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sixmatConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/sixmatConfigVersion.cmake
   ${CMAKE_CURRENT_SOURCE_DIR}/SixmatPluginTests.cmake
+  ${CMAKE_CURRENT_SOURCE_DIR}/SixmatPluginLink.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sixmat)
 # The shipped worlds and the documents (with the examples of docs/examples/).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/worlds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sixmat/worlds

@@ -1,6 +1,9 @@
 #include "plugin_library.h"
 
+#include "load_failure_text.h"
 #include "plugin_checks.h"
+
+#include <dlfcn.h>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
@@ -158,12 +161,23 @@ std::vector<std::pair<std::string, fs::path>> PluginRegistry::discover() const {
 }
 
 std::unique_ptr<LoadedPlugin> open_plugin_file(const fs::path& file, const std::string& expected_name) {
+  // dlopen first, for its own message: Boost's adds the errno of some
+  // earlier call ("Bad file descriptor"), which says nothing here.
+  ::dlerror();
+  void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* why = ::dlerror();
+    throw PluginLoadError(file.string() + ": cannot load plugin library: " +
+                          load_failure_text(why ? why : "dlopen failed", file.string()));
+  }
   auto lib = std::make_shared<boost::dll::shared_library>();
   try {
     lib->load(file, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   } catch (const std::exception& e) {
+    ::dlclose(handle);
     throw PluginLoadError(file.string() + ": cannot load plugin library: " + e.what());
   }
+  ::dlclose(handle);  // the library stays: Boost's handle holds it
   if (!lib->has(kDescriptorSymbol)) {
     throw PluginLoadError(file.string() + ": not a sixmat plugin (no '" + kDescriptorSymbol +
                           "' symbol; export it with SIXMAT_EXPORT_PLUGIN)");
