@@ -4,7 +4,8 @@
 #   sixmat_template   the folder `sixmat new-plugin` writes, from the files of template/
 add_library(sixmat_conform STATIC
   conform/conform.cc conform/isolated.cc conform/subject.cc conform/declaration_checks.cc
-  conform/rule_checks.cc conform/call_checks.cc conform/run_checks.cc conform/terrain_checks.cc)
+  conform/rule_checks.cc conform/call_checks.cc conform/run_checks.cc conform/terrain_checks.cc
+  conform/placement_checks.cc)
 target_include_directories(sixmat_conform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/conform)
 target_link_libraries(sixmat_conform PUBLIC sixmat_testing PRIVATE Threads::Threads)
 

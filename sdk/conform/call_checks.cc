@@ -6,6 +6,8 @@
 #include <thread>
 #include <tuple>
 
+#include "placement_checks.h"
+
 namespace sixmat::conform {
 
 namespace {
@@ -196,7 +198,7 @@ Outcome threads(const Subject& s, Hook h) {
 }  // namespace
 
 void add_call_checks(const Subject& s, std::vector<Check>& out) {
-  const std::vector<std::string> made = {"descriptor", "create:defaults", "initial:finite", "initial:damping"};
+  const std::vector<std::string>& made = kWorldNeeds;  // each check loads a world
   for (Hook h : {Hook::React, Hook::Remember}) {
     const std::string p = h == Hook::React ? "react" : "remember";
     out.push_back({p + ":own_block", made, [&s, h] { return own_block(s, h); }});

@@ -5,6 +5,7 @@
 #include "call_checks.h"
 #include "declaration_checks.h"
 #include "isolated.h"
+#include "placement_checks.h"
 #include "rule_checks.h"
 #include "run_checks.h"
 #include "terrain_checks.h"
@@ -46,6 +47,7 @@ std::vector<Check> plan(const Subject& s) {
   if (!s.info.refused.empty()) return checks;
   if (s.is_entity()) {
     add_rule_checks(s, checks);
+    add_placement_checks(s, checks);
     add_call_checks(s, checks);
     add_run_checks(s, checks);
   } else {

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include "placement_checks.h"
+
 namespace sixmat::conform {
 
 namespace {
@@ -195,8 +197,8 @@ void add_run_checks(const Subject& s, std::vector<Check>& out) {
   // A world steps the entity: its object must be made, its initial state
   // good and its calls confined to their blocks (a write outside one
   // corrupts the kernel's own buffers).
-  const std::vector<std::string> world = {"descriptor", "create:defaults", "initial:finite", "initial:damping",
-                                          "react:own_block", "remember:own_block"};
+  std::vector<std::string> world = kWorldNeeds;
+  world.insert(world.end(), {"react:own_block", "remember:own_block"});
   std::vector<std::string> repeatable = world;  // comparisons between runs need the same calls to give the same
   repeatable.insert(repeatable.end(), {"react:deterministic", "remember:deterministic"});
   for (const Placement& at : placements()) {

@@ -17,7 +17,9 @@ namespace sixmat::conform {
 using Params = std::vector<std::pair<std::string, std::string>>;
 
 /// Where a run puts the entity: a flat-road offset or a Rough Road particle to
-/// stand on, and a yaw about the entity's own centroid.
+/// stand on, and a yaw about the entity's own centroid. Whatever its own
+/// coordinates, the entity then rests on the road: lowered or lifted until
+/// its nearest particle touches the road (centres 2 apart) and none is nearer.
 struct Placement {
   testing::Road road = testing::Road::Flat;
   int index = 1;  ///< 1-based, for the check's name
@@ -45,6 +47,13 @@ struct Subject {
 
 /// The placements of the runs: three on the flat road, three on Rough Road.
 std::vector<Placement> placements();
+/// The height of `across` (a placement's x and z) at which the particles
+/// `turned_local` (the entity's own positions, turned by its yaw), moved by
+/// it, rest on the particles `road`: none nearer than 2 to one of them, some
+/// exactly 2 away.
+double resting_height(const Eigen::Matrix3Xd& turned_local, const Eigen::Vector3d& across,
+                      const Eigen::Ref<const Eigen::Matrix3Xd>& road);
+
 /// "flat_road#2", "rough_road#1".
 std::string placement_name(const Placement& at);
 /// "at (x, y, z) yaw Y" of a world's placement, for details.

@@ -8,6 +8,10 @@
 //   SIXMAT_BROKEN_WRITE    React writes one column past its block
 //   SIXMAT_BROKEN_NAN      R turns NaN from step 1000 on
 //   SIXMAT_BROKEN_DEFAULT  the key 'push' defaults to 2, outside its range [0, 1]
+//   SIXMAT_BROKEN_BOND_LIST  its bond list holds (3, 4): particle 4 is outside its block
+// and one that is sound, only defined about its own origin (y = 0, not 1.5
+// above a road at y = 2):
+//   SIXMAT_AT_ORIGIN
 #include <cmath>
 #include <limits>
 
@@ -36,7 +40,11 @@ class Broken final : public Entity {
   int particle_count() const override { return kCount; }
   void initial_state(EntityInit& init) const override {
     for (int i = 0; i < kCount; ++i) {
+#ifdef SIXMAT_AT_ORIGIN
+      init.p0.col(i) = Eigen::Vector3d(1.5 * i - 2.25, 0.0, 0.0);
+#else
       init.p0.col(i) = Eigen::Vector3d(20.0 + 1.5 * i, 3.5, 20.0);
+#endif
       init.d[i] = 0.9;
     }
   }
@@ -47,6 +55,12 @@ class Broken final : public Entity {
     return i - j == 1 || j - i == 1;
 #endif
   }
+#ifdef SIXMAT_BROKEN_BOND_LIST
+  bool list_bonds(const ConstColumns&, BondList& out) const override {
+    for (int i = 0; i < kCount; ++i) out.add(i, i + 1);  // the last one: (3, 4)
+    return true;
+  }
+#endif
   CollisionFilter collision_filter(int) const override { return {true, true}; }
   bool collides_own(int, int, const ConstColumns&) const override { return false; }
   void react(const StepContext& ctx, MutableColumns r) override {
