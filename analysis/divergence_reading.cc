@@ -4,8 +4,12 @@
 
 namespace sixmat {
 
-std::string stability_reading_of_divergence(World& world) {
-  const StabilityPrediction s = predict_stability(world);
+std::string stability_reading_of_divergence(World& world, int e) {
+  const StabilityPrediction s = predict_entity_stability(world, e);
+  if (s.entity < 0) {
+    return "entity '" + world.layout.entities[e].name +
+           "' has no bonds, so no stability limit of K applies: deep contacts or a large R are likelier";
+  }
   std::string cause = stability_verdict(world, s);
   const int level = world.settings.method == Method::Implicit ? 0 : stability_level(world, s);
   if (level == 1) cause += "; a large excursion (stretch, deep contact) can carry it over the limit";

@@ -124,6 +124,17 @@ StabilityPrediction predict_stability(const World& world) {
   return out;
 }
 
+StabilityPrediction predict_entity_stability(const World& world, int e) {
+  StabilityPrediction out;
+  const PowerIteration p = power_iteration(stiffness_matrix(world, e), 1e-7);
+  const Block b = world.layout.entities[e].block;
+  out.lambda_max = p.lambda;
+  out.entity = p.lambda > 0.0 ? e : -1;
+  out.damping = world.state.d.segment(b.first, b.count).minCoeff();
+  out.converged = p.converged;
+  return out;
+}
+
 double paper_time_step_limit(const StabilityPrediction& s) {
   if (s.lambda_max <= 0.0) return std::numeric_limits<double>::infinity();
   return 2.0 * (1.0 + s.damping) / s.lambda_max;

@@ -34,6 +34,9 @@ PowerIteration power_iteration(const Eigen::SparseMatrix<double>& k, double tol 
 /// damping and local rest geometry (copies of one entity) are computed once.
 StabilityPrediction predict_stability(const World& world);
 
+/// The same for entity e alone (entity -1 when it has no bonds).
+StabilityPrediction predict_entity_stability(const World& world, int e);
+
 /// "t = 0.029 is above the predicted stability limit 0.0270 of the paper scheme
 /// (lambda_max(K) = 147.9 in entity 'roller'; docs/model.md section 6)", or the
 /// reading for the world's own method and step; within10 reports a step

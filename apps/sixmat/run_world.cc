@@ -70,6 +70,20 @@ class Checkpointer {
   const RunPlan& plan_;
 };
 
+// A divergence of an entity that had left the terrain before is, first of
+// all, that: "entity 'roller' left the terrain at step 1,150; then during step ...".
+std::string divergence_text(const Simulation& sim, const viz::TerrainContact& contact, const SimulationError& e) {
+  const std::vector<ComponentInfo>& entities = sim.entities();
+  for (std::size_t k = 0; k < entities.size() && contact.has_terrain(); ++k) {
+    if (entities[k].name != e.entity()) continue;
+    const viz::EntityContact& c = contact.entity(k);
+    if (c.on || !c.ever_on || c.left_step < 0) break;
+    return "entity '" + e.entity() + "' left the terrain at step " + viz::with_thousands(c.left_step) + "; then " +
+           e.what();
+  }
+  return e.what();
+}
+
 }  // namespace
 
 int run_world(Simulation& sim, const RunPlan& plan, const ResumePoint* resume) {
@@ -282,7 +296,7 @@ int run_world(Simulation& sim, const RunPlan& plan, const ResumePoint* resume) {
     }
   } catch (const SimulationError& e) {
     progress.finish();
-    std::fprintf(stderr, "sixmat: runtime failure: %s\n", e.what());
+    std::fprintf(stderr, "sixmat: runtime failure: %s\n", divergence_text(sim, contact, e).c_str());
     status = kRuntimeFailure;
   } catch (const std::bad_alloc&) {
     progress.finish();

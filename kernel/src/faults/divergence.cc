@@ -11,8 +11,8 @@
 
 namespace sixmat {
 
-std::string divergence_cause(World& world) {
-  if (world.explain_divergence) return world.explain_divergence(world);
+std::string divergence_cause(World& world, int e) {
+  if (world.explain_divergence) return world.explain_divergence(world, e);
   return "a time step above the stability limit, deep contacts or a large R";
 }
 
@@ -29,7 +29,7 @@ void fail_non_finite_motion(World& world, const Eigen::Ref<const Eigen::Matrix3X
   const EntitySlot& slot = world.layout.entity_of(particle);
   throw SimulationError(during_step(world.step_count) + ": " +
                             world.layout.describe(particle) + ": " + what + " (diverged); likely cause: " +
-                            divergence_cause(world),
+                            divergence_cause(world, world.layout.owner[particle]),
                         world.step_count + 1, slot.name, particle - slot.block.first);
 }
 

@@ -17,10 +17,10 @@ inline constexpr std::int64_t kStretchCheckEvery = 8;
 /// Throws SimulationError: "step N: <entity and particle>: <what>; likely cause: ...".
 [[noreturn]] void fail_diverged(World& world, int particle, const std::string& what);
 
-/// The likely cause of a divergence: World::explain_divergence's reading
-/// (the stability prediction, installed by the floors above), else a
-/// generic one.
-std::string divergence_cause(World& world);
+/// The likely cause of a divergence of entity e: World::explain_divergence's
+/// reading (the stability prediction, installed by the floors above), else
+/// a generic one.
+std::string divergence_cause(World& world, int e);
 
 /// Throws SimulationError for the first particle whose velocity (checked
 /// first) or position is not finite in `v`, `p` (3 x moving); returns when

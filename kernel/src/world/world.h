@@ -49,9 +49,10 @@ class World {
   std::int64_t step_count = 0;  // steps taken
   std::shared_ptr<MethodScratch> method_scratch;  // made on first use by integrator.cc
   RunawayLimits runaway_limits;
-  /// The likely cause of a divergence for its message (faults/divergence.h);
-  /// the analysis floor installs the stability prediction's reading.
-  std::function<std::string(World&)> explain_divergence;
+  /// The likely cause of a divergence of entity e (an index of
+  /// layout.entities) for its message (faults/divergence.h); the analysis
+  /// floor installs the stability prediction's reading.
+  std::function<std::string(World&, int e)> explain_divergence;
   /// The shared terrain this world's static columns and grid came from (the
   /// grid reads its positions), or null when the world placed its own.
   std::shared_ptr<const StaticTerrain> static_terrain;
