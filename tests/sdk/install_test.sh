@@ -5,7 +5,7 @@
 #   - the installed sixmat searches its prefix's plugin folder, never the build tree;
 #   - share/sixmat/worlds and share/doc/sixmat are there, and a world of them runs;
 #   - the bash completion is in share/bash-completion/completions/sixmat and completes;
-#   - `sixmat new-plugin` writes a plugin that builds against the prefix and
+#   - `sixmat new-plugin` writes a plugin (wiggler, then worm) that builds against the prefix and
 #     passes its tests (its GoogleTest, `sixmat conform`, its world) as written,
 #     then installs into the prefix's plugin folder, where sixmat finds it;
 #   - docs/examples/drifter builds and passes its tests (the first prefix);
@@ -36,7 +36,7 @@ for prefix in "$tmp/prefix_one/sixmat" "$tmp/another"; do
   plugins="$prefix/lib/sixmat/plugins"
   docs=share/doc/sixmat
   for f in bin/sixmat include/sixmat/plugin_api.h include/sixmat/testing.h include/sixmat/testing/dense_twin.h \
-           include/sixmat/components.h lib/cmake/sixmat/sixmatConfig.cmake lib/cmake/sixmat/SixmatPluginTests.cmake \
+           include/sixmat/components.h lib/cmake/sixmat/sixmatConfig.cmake lib/cmake/sixmat/SixmatPluginTests.cmake lib/cmake/sixmat/SixmatPluginLink.cmake \
            lib/libsixmat_testing.a lib/libsixmat_dense_twin.a share/sixmat/worlds/inchworm_flat.toml \
            "${docs}/writing_a_plugin.md" "${docs}/examples/app/main.cc" share/bash-completion/completions/sixmat; do
     [ -e "$prefix/$f" ] || fail "$prefix/$f was not installed"
@@ -72,20 +72,23 @@ PROBE
   "$prefix/bin/sixmat" run "$prefix/share/sixmat/worlds/inchworm_flat.toml" --steps 50 --quiet --out "$work/run_$n" ||
     fail "the installed world did not run"
 
-  # A new plugin, built and tested against this prefix as written.
-  "$prefix/bin/sixmat" new-plugin wiggler "$work/wiggler_$n" > /dev/null
-  configure "$work/wiggler_$n" "$work/wiggler_$n/build" "$prefix"
-  cmake --build "$work/wiggler_$n/build" -j "$jobs" > "$work/wiggler_$n/build.log" 2>&1 ||
-    { cat "$work/wiggler_$n/build.log"; fail "the new plugin did not build"; }
-  ctest --test-dir "$work/wiggler_$n/build" --output-on-failure -j "$jobs" > "$work/wiggler_$n/ctest.log" 2>&1 ||
-    { cat "$work/wiggler_$n/ctest.log"; fail "the new plugin's tests failed"; }
-  grep -q "wiggler.conform .*Passed" "$work/wiggler_$n/ctest.log" || { cat "$work/wiggler_$n/ctest.log"; fail "no conform test"; }
-  grep -q "100% tests passed" "$work/wiggler_$n/ctest.log" || fail "not every test of the new plugin passed"
-  tail -n 3 "$work/wiggler_$n/ctest.log"
-  cmake --install "$work/wiggler_$n/build" > /dev/null
-  [ -f "$plugins/libsixmat_wiggler.so" ] || fail "the new plugin was not installed into $plugins"
-  "$prefix/bin/sixmat" plugins | grep -q "^wiggler 0.1.0 (entity plugin" || fail "the installed sixmat does not find wiggler"
-  "$prefix/bin/sixmat" run "$work/wiggler_$n/wiggler.toml" --steps 50 --quiet --out "$work/run_$n" ||
+  # A new plugin, built and tested against this prefix as written; the second
+  # is named "worm", a name its world's Inchworm must not share.
+  new=wiggler
+  [ $n = 2 ] && new=worm
+  "$prefix/bin/sixmat" new-plugin $new "$work/${new}_$n" > /dev/null
+  configure "$work/${new}_$n" "$work/${new}_$n/build" "$prefix"
+  cmake --build "$work/${new}_$n/build" -j "$jobs" > "$work/${new}_$n/build.log" 2>&1 ||
+    { cat "$work/${new}_$n/build.log"; fail "the new plugin did not build"; }
+  ctest --test-dir "$work/${new}_$n/build" --output-on-failure -j "$jobs" > "$work/${new}_$n/ctest.log" 2>&1 ||
+    { cat "$work/${new}_$n/ctest.log"; fail "the new plugin's tests failed"; }
+  grep -q "$new.conform .*Passed" "$work/${new}_$n/ctest.log" || { cat "$work/${new}_$n/ctest.log"; fail "no conform test"; }
+  grep -q "100% tests passed" "$work/${new}_$n/ctest.log" || fail "not every test of the new plugin passed"
+  tail -n 3 "$work/${new}_$n/ctest.log"
+  cmake --install "$work/${new}_$n/build" > /dev/null
+  [ -f "$plugins/libsixmat_$new.so" ] || fail "the new plugin was not installed into $plugins"
+  "$prefix/bin/sixmat" plugins | grep -q "^$new 0.1.0 (entity plugin" || fail "the installed sixmat does not find $new"
+  "$prefix/bin/sixmat" run "$work/${new}_$n/$new.toml" --steps 50 --quiet --out "$work/run_$n" ||
     fail "the new plugin's world did not run from the prefix"
 
   # The hand-written example of the documents, with its conform test.
