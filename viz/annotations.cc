@@ -66,7 +66,7 @@ std::vector<LegendEntry> legend_entries(const Scene& scene, const std::vector<ch
     for (std::size_t s = 0; s < scene.species_names.size(); ++s) {
       const bool ground = is_terrain_species(scene.species_names[s]);
       if (s >= shown.size() || !shown[s] || ground != (pass == 1)) continue;
-      entries.push_back({LegendEntry::Ball, species_colour(scene.species_names[s]),
+      entries.push_back({LegendEntry::Ball, scene.colour_of(static_cast<int>(s)),
                          scene.species_names[s], ground});
     }
   }

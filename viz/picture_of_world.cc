@@ -1,5 +1,7 @@
 #include "picture_of_world.h"
 
+#include "part_colours.h"
+
 #include <cstdio>
 
 
@@ -34,16 +36,25 @@ Scene scene_of_world(const Simulation& sim, const std::string& title, std::vecto
   const int n = sim.particles();
   s.pos = sim.positions();
   s.species.resize(n);
-  // Species by entity and part, looked up once per run of equal names.
-  std::string last;
-  int last_id = -1;
-  for (int g = 0; g < n; ++g) {
-    std::string name = g < sim.moving() ? sim.species(g) : "terrain";
-    if (name != last || last_id < 0) {
-      last_id = s.species_index(name);
-      last = std::move(name);
+  // Coloured by entity and part, looked up once per run of equal species.
+  const std::vector<ComponentInfo>& entities = sim.entities();
+  PartColours colours(entities.size());
+  for (std::size_t e = 0; e < entities.size(); ++e) {
+    std::string last;
+    int last_id = -1;
+    for (int g = entities[e].first; g < entities[e].first + entities[e].count && g < sim.moving(); ++g) {
+      std::string name = sim.species(g);
+      if (name != last || last_id < 0) {
+        const auto [label, colour] = colours.of(static_cast<int>(e), entities[e].name, name);
+        last_id = s.species_index(label, colour);
+        last = std::move(name);
+      }
+      s.species[g] = last_id;
     }
-    s.species[g] = last_id;
+  }
+  if (n > sim.moving()) {
+    const int terrain = s.species_index("terrain");
+    for (int g = sim.moving(); g < n; ++g) s.species[g] = terrain;
   }
   // Overlay lines are as of the last React: before the first step there is none.
   if (sim.step_count() > 0) {

@@ -204,13 +204,13 @@ void draw_scene(Canvas& canvas, const Scene& scene, const Camera& cam, const Ren
     switch (it.kind) {
       case Item::Ground: {
         const double t = n1 > n0 ? (it.key - n0) / (n1 - n0) : 1.0;
-        const Rgb base = species_colour(scene.species_names[scene.species[it.index]]);
+        const Rgb base = scene.colour_of(scene.species[it.index]);
         canvas.ball(it.x, it.y, r, mix(haze, base, 0.45 + 0.55 * t), 0.45, false);
         shown[scene.species[it.index]] = 1;
         break;
       }
       case Item::Body:
-        canvas.ball(it.x, it.y, r, species_colour(scene.species_names[scene.species[it.index]]),
+        canvas.ball(it.x, it.y, r, scene.colour_of(scene.species[it.index]),
                     1.0, true);
         shown[scene.species[it.index]] = 1;
         break;

@@ -1,6 +1,9 @@
 #include "trajectory_scene.h"
 
 #include <cstdio>
+#include <map>
+
+#include "part_colours.h"
 
 namespace sixmat::viz {
 
@@ -46,13 +49,38 @@ Eigen::Matrix3Xd FrameTracks::all_points() const {
 Scene scene_of_frame(const XyzReader& reader, const XyzFrame& frame, const std::string& title,
                      std::vector<Track> tracks) {
   Scene s;
-  s.species_names = reader.species_names();
   s.pos.resize(3, frame.size() + reader.terrain().size());
   s.pos.leftCols(frame.size()) = frame.pos;
   s.pos.rightCols(reader.terrain().size()) = reader.terrain().pos;
-  s.species = frame.species;
-  s.species.insert(s.species.end(), reader.terrain().species.begin(),
-                   reader.terrain().species.end());
+  // Coloured by entity and kind (part_colours.h); an entity's rows are
+  // contiguous, so the pair of the row before is tried first.
+  const std::vector<std::string>& kinds = reader.species_names();
+  const std::vector<std::string>& names = reader.entity_names();
+  PartColours colours(names.size());
+  std::map<std::pair<int, int>, int> index;
+  std::pair<int, int> last{-2, -2};
+  int last_id = -1;
+  s.species.reserve(static_cast<std::size_t>(s.size()));
+  for (int k = 0; k < frame.size(); ++k) {
+    const std::pair<int, int> key{frame.entity[k], frame.species[k]};
+    if (key != last) {
+      auto it = index.find(key);
+      if (it == index.end()) {
+        const int e = key.first;
+        const auto [label, colour] =
+            colours.of(e, e >= 0 && static_cast<std::size_t>(e) < names.size() ? names[e] : "", kinds[key.second]);
+        it = index.emplace(key, s.species_index(label, colour)).first;
+      }
+      last = key;
+      last_id = it->second;
+    }
+    s.species.push_back(last_id);
+  }
+  std::vector<int> terrain(kinds.size(), -1);
+  for (int sp : reader.terrain().species) {
+    if (terrain[sp] < 0) terrain[sp] = s.species_index(kinds[sp]);
+    s.species.push_back(terrain[sp]);
+  }
   s.tracks = std::move(tracks);
   s.title = title;
   char buf[128];

@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include "palette.h"
+#include "part_colours.h"
 #include "xyz_reader.h"
 
 namespace sixmat::viz {
@@ -16,12 +17,13 @@ std::array<float, 3> colour3(Rgb c) {
 class PartIndex {
  public:
   explicit PartIndex(viewer::ViewerData& d) : d_(d) {}
-  int operator()(const std::string& name) {
+  int operator()(const std::string& name) { return (*this)(name, species_colour(name)); }
+  int operator()(const std::string& name, Rgb colour) {
     if (name == last_ && last_id_ >= 0) return last_id_;
     auto it = index_.find(name);
     if (it == index_.end()) {
       it = index_.emplace(name, static_cast<int>(d_.parts.size())).first;
-      d_.parts.push_back({name, colour3(species_colour(name))});
+      d_.parts.push_back({name, colour3(colour)});
     }
     last_ = name;
     return last_id_ = it->second;
@@ -70,13 +72,15 @@ viewer::ViewerData viewer_data_of_world(const Simulation& sim, const std::string
   d.moving_part.assign(moving, 0);
   d.moving_entity.assign(moving, -1);
   const auto& entities = sim.entities();
+  PartColours colours(entities.size());  // parts by entity and part (part_colours.h)
   for (std::size_t e = 0; e < entities.size(); ++e) {
     d.entities.push_back({entities[e].name, colour3(series_colour(static_cast<int>(e)))});
     const ComponentInfo& b = entities[e];
     for (int k = 0; k < b.count; ++k) {
       const int g = b.first + k;
       if (g >= moving) continue;
-      d.moving_part[g] = part(sim.species(g));
+      const auto [label, colour] = colours.of(static_cast<int>(e), entities[e].name, sim.species(g));
+      d.moving_part[g] = part(label, colour);
       d.moving_entity[g] = static_cast<int>(e);
     }
   }
@@ -147,12 +151,22 @@ viewer::ViewerData viewer_data_of_trajectory(const std::filesystem::path& file,
     d.frames.push_back(std::move(f));
     if (progress && (frame.index & 15) == 0) progress(frame.index + 1);
   }
-  // Parts are the reader's kinds (species, or the part column), in order of first appearance.
-  for (const std::string& name : reader.species_names())
-    d.parts.push_back({name, colour3(species_colour(name))});
-  for (std::size_t e = 0; e < reader.entity_names().size(); ++e)
-    d.entities.push_back({reader.entity_names()[e], colour3(series_colour(static_cast<int>(e)))});
-  d.moving_part = species0;
+  // Parts are the reader's kinds (species, or the part column) of each
+  // entity (part_colours.h), in order of first appearance; the terrain's as they are.
+  const std::vector<std::string>& kinds = reader.species_names();
+  const std::vector<std::string>& names = reader.entity_names();
+  for (const std::string& name : kinds) d.parts.push_back({name, colour3(species_colour(name))});
+  PartColours colours(names.size());
+  PartIndex part(d);
+  d.moving_part.resize(species0.size());
+  for (std::size_t k = 0; k < species0.size(); ++k) {
+    const int e = entity0[k];
+    const std::string& name = e >= 0 && static_cast<std::size_t>(e) < names.size() ? names[e] : kinds[species0[k]];
+    const auto [label, colour] = colours.of(e, name, kinds[species0[k]]);
+    d.moving_part[k] = label == kinds[species0[k]] ? species0[k] : part(label, colour);
+  }
+  for (std::size_t e = 0; e < names.size(); ++e)
+    d.entities.push_back({names[e], colour3(series_colour(static_cast<int>(e)))});
   d.moving_entity = entity0;
   viewer::check_viewer_data(d);
   return d;

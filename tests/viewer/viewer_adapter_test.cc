@@ -22,7 +22,7 @@ TEST(ViewerAdapter, WorldGivesPartsEntitiesTerrainAndOverlays) {
   EXPECT_EQ(d.entities[0].name, "snake");
   std::vector<std::string> parts;
   for (const auto& p : d.parts) parts.push_back(p.name);
-  EXPECT_EQ(parts, (std::vector<std::string>{"demo_body", "demo_head", "terrain"}));
+  EXPECT_EQ(parts, (std::vector<std::string>{"snake: demo_body", "snake: demo_head", "terrain"}));
   EXPECT_EQ(d.moving_part.back(), 1);  // the head
   for (int e : d.moving_entity) EXPECT_EQ(e, 0);
   EXPECT_EQ(d.static_positions[1], 2.0f);  // the flat grid at y = 2
@@ -87,7 +87,7 @@ TEST(ViewerAdapter, TrajectoryGivesTheSameFramesAndTheTerrainOnce) {
   ASSERT_EQ(d.entities.size(), 1u);
   EXPECT_EQ(d.entities[0].name, "snake");
   EXPECT_NEAR(d.frames[2].moving[3 * 19 + 1], sim.positions()(1, 19), 1e-5);
-  EXPECT_EQ(d.parts[d.moving_part[19]].name, "demo_head");
+  EXPECT_EQ(d.parts[d.moving_part[19]].name, "snake: demo_head");  // as a picture of the world names it
   EXPECT_EQ(d.parts[d.static_part[0]].name, "terrain");
   EXPECT_TRUE(d.frames[0].overlays.empty());  // a trajectory holds none
 }

@@ -3,8 +3,10 @@
 #include "simulation_of.h"
 #include "camera.h"
 #include "palette.h"
+#include "part_colours.h"
 #include "picture_of_world.h"
 #include "renderer.h"
+#include "viewer_adapter.h"
 #include "viz_test_util.h"
 
 namespace sixmat::viz {
@@ -85,6 +87,61 @@ TEST(Renderer, PictureHasTheSizeAskedAndEntityPixelsWhereProjected) {
   }
 }
 
+// Two entities of one plugin, each a body and a head.
+Simulation two_snakes() {
+  WorldBuilder b;
+  b.add_entity("snake", "demo", std::make_shared<test::BeamChain>());
+  b.add_entity("eel", "demo", std::make_shared<test::BeamChain>());
+  b.add_terrain("ground", "terrain",
+                std::make_shared<sixmat::testing::PointsTerrain>(sixmat::testing::flat_points(30, 30)));
+  return sixmat::testing::simulation_of(b.build(WorldSettings{}));
+}
+
+double distance(Rgb a, Rgb b) { return std::abs(a.r - b.r) + std::abs(a.g - b.g) + std::abs(a.b - b.b); }
+
+TEST(Colours, ByEntityAndPartWithALegendRowForEach) {
+  const Simulation sim = two_snakes();
+  const Scene scene = scene_of_world(sim, "t");
+  const auto colour = [&](const std::string& label) {
+    for (std::size_t s = 0; s < scene.species_names.size(); ++s) {
+      if (scene.species_names[s] == label) return scene.colour_of(static_cast<int>(s));
+    }
+    ADD_FAILURE() << "no species " << label;
+    return Rgb{};
+  };
+  EXPECT_EQ(scene.species_names.size(), 5u);  // two parts of each snake, and the terrain
+  const Rgb snake_body = colour("snake: demo_body"), snake_head = colour("snake: demo_head");
+  const Rgb eel_body = colour("eel: demo_body"), eel_head = colour("eel: demo_head");
+  for (const auto& [a, b] : {std::pair{snake_body, eel_body}, std::pair{snake_body, snake_head},
+                             std::pair{eel_body, eel_head}, std::pair{snake_head, eel_head}}) {
+    EXPECT_GT(distance(a, b), 0.3);
+  }
+  // Each particle carries its own entity's colour.
+  const ComponentInfo& eel = sim.entities()[1];
+  EXPECT_EQ(scene.species_names[scene.species[eel.first]], "eel: demo_body");
+  EXPECT_EQ(scene.species_names[scene.species[eel.first + 19]], "eel: demo_head");
+  // The viewer's parts are the same, in the same colours.
+  const viewer::ViewerData d = viewer_data_of_world(sim, "t");
+  bool found = false;
+  for (const viewer::ViewerPart& p : d.parts) {
+    if (p.name != "eel: demo_head") continue;
+    found = true;
+    EXPECT_FLOAT_EQ(p.colour[0], static_cast<float>(eel_head.r));
+    EXPECT_FLOAT_EQ(p.colour[2], static_cast<float>(eel_head.b));
+  }
+  EXPECT_TRUE(found);
+  EXPECT_EQ(d.parts[d.moving_part[eel.first + 19]].name, "eel: demo_head");
+  EXPECT_EQ(d.parts[d.moving_part[0]].name, "snake: demo_body");
+}
+
+TEST(Colours, ACrowdIsColouredByPartAlone) {
+  PartColours many(kColoursPerEntityUpTo + 1);
+  EXPECT_EQ(many.of(0, "a", "demo_body").first, "demo_body");
+  EXPECT_EQ(distance(many.of(3, "d", "demo_body").second, species_colour("demo_body")), 0.0);
+  PartColours few(2);
+  EXPECT_EQ(few.of(1, "b", "demo_body").first, "b: demo_body");
+}
+
 TEST(Renderer, OverlayLinesAreDrawnInHitAndMissColours) {
   ScratchDir dir;
   Simulation sim = sixmat::testing::simulation_of(test::beam_world());
@@ -148,8 +205,8 @@ TEST(Renderer, TracksAndPartsReachTheScene) {
   EXPECT_EQ(s.tracks[0].name, "snake");
   ASSERT_EQ(s.tracks[0].points.cols(), 2);
   EXPECT_NEAR(s.tracks[0].points(2, 1) - s.tracks[0].points(2, 0), 3.0, 1e-12);
-  EXPECT_EQ(s.species_names[s.species[19]], "demo_head");
-  EXPECT_EQ(s.species_names[s.species[0]], "demo_body");
+  EXPECT_EQ(s.species_names[s.species[19]], "snake: demo_head");
+  EXPECT_EQ(s.species_names[s.species[0]], "snake: demo_body");
   EXPECT_EQ(s.species_names[s.species[sim.moving()]], "terrain");
 }
 
