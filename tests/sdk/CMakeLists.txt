@@ -7,6 +7,7 @@ if(NOT TARGET sixmat)
   return()
 endif()
 set(SIXMAT_EXECUTABLE $<TARGET_FILE:sixmat>)
+set(SIXMAT_EXPECT ${CMAKE_COMMAND} -P ${PROJECT_SOURCE_DIR}/tests/apps/expect.cmake --)
 set(SIXMAT_CONFORM_EXPECT ${CMAKE_COMMAND} -P ${CMAKE_CURRENT_SOURCE_DIR}/conform_expect.cmake --)
 
 # --- the built-in plugins pass ---------------------------------------------------
@@ -37,7 +38,8 @@ set(SIXMAT_BROKEN
   "brokenbonds|SIXMAT_BROKEN_BONDS|bonds:symmetric|particles 0 and 1: bonded(0, 1) is true but bonded(1, 0) is false"
   "brokenwrite|SIXMAT_BROKEN_WRITE|react:own_block|wrote outside its block of 4 columns: column 1 after its particle 3"
   "brokennan|SIXMAT_BROKEN_NAN|run:flat_road#1|${SIXMAT_NAN_RUN}|run:flat_road#2|${SIXMAT_NAN_RUN}|run:flat_road#3|${SIXMAT_NAN_RUN}|run:rough_road#1|${SIXMAT_NAN_RUN}|run:rough_road#2|${SIXMAT_NAN_RUN}|run:rough_road#3|${SIXMAT_NAN_RUN}"
-  "brokendefault|SIXMAT_BROKEN_DEFAULT|key:push|'push' default 2 is outside its range (0, 1)")
+  "brokendefault|SIXMAT_BROKEN_DEFAULT|descriptor|parameter 0 ('push') has the default 2, outside its range (0, 1)"
+  "brokenbondlist|SIXMAT_BROKEN_BOND_LIST|bonds:list_matches_rule|the bond list has (3, 4), outside its 4 particles")
 foreach(entry IN LISTS SIXMAT_BROKEN)
   string(REPLACE "|" ";" parts "${entry}")
   list(POP_FRONT parts name define)
@@ -54,8 +56,42 @@ foreach(entry IN LISTS SIXMAT_BROKEN)
     ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
 endforeach()
 
+# --- a sound entity defined about its own origin rests on the road and passes ----------
+sixmat_add_sdk_test_plugin(atorigin ${SIXMAT_BROKEN_DIR} SOURCES broken_plugins/broken.cc
+  DEFINES SIXMAT_AT_ORIGIN=1 SIXMAT_BROKEN_NAME="atorigin")
+add_test(NAME conform.atorigin COMMAND ${SIXMAT_EXPECT}
+  --contains "PASS placement:on_the_road: 6 placements load" --match "PASS run:flat_road#1: [0-9]+ steps at [^\n]*the centroid moved" --lacks "FAIL" --lacks "SKIP"
+  --run ${SIXMAT_EXECUTABLE} conform atorigin --plugin-path ${SIXMAT_BROKEN_DIR})
+set_tests_properties(conform.atorigin PROPERTIES TIMEOUT 600 LABELS conform
+  ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+
+# --- a default outside its range: every command refuses the plugin, naming the key ------
+set(SIXMAT_DEFAULT_REFUSAL "parameter 0 ('push') has the default 2, outside its range [0, 1]")
+add_test(NAME sdk.default_out_of_range.plugins COMMAND ${SIXMAT_EXPECT}
+  --contains "\nbrokendefault REFUSED: " --contains "${SIXMAT_DEFAULT_REFUSAL}"
+  --run ${SIXMAT_EXECUTABLE} plugins --plugin-path ${SIXMAT_BROKEN_DIR})
+add_test(NAME sdk.default_out_of_range.check COMMAND ${SIXMAT_EXPECT} --code 2 --contains "${SIXMAT_DEFAULT_REFUSAL}"
+  --run ${SIXMAT_EXECUTABLE} check ${CMAKE_CURRENT_SOURCE_DIR}/broken_plugins/broken_default.toml --plugin-path ${SIXMAT_BROKEN_DIR})
+add_test(NAME sdk.default_out_of_range.run COMMAND ${SIXMAT_EXPECT} --code 2 --contains "${SIXMAT_DEFAULT_REFUSAL}"
+  --run ${SIXMAT_EXECUTABLE} run ${CMAKE_CURRENT_SOURCE_DIR}/broken_plugins/broken_default.toml --plugin-path ${SIXMAT_BROKEN_DIR}
+  --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/default_out_of_range_run)
+set_tests_properties(sdk.default_out_of_range.plugins sdk.default_out_of_range.check sdk.default_out_of_range.run
+  PROPERTIES TIMEOUT 60 ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+
+# --- an undefined symbol: the build of sixmat_add_plugin fails; the loader names it ---
+add_test(NAME sdk.undefined_symbol_build
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/undefined_symbol_test.sh ${PROJECT_SOURCE_DIR}/cmake
+          ${CMAKE_CURRENT_SOURCE_DIR}/undefined_symbol ${CMAKE_CURRENT_BINARY_DIR}/undefined_symbol_build "${CMAKE_CXX_COMPILER}")
+set_tests_properties(sdk.undefined_symbol_build PROPERTIES TIMEOUT 120)
+set(SIXMAT_UNDEFINED_DIR ${CMAKE_CURRENT_BINARY_DIR}/undefined_plugin)
+sixmat_add_sdk_test_plugin(undefinedsym ${SIXMAT_UNDEFINED_DIR} SOURCES undefined_symbol/undefined.cc)
+add_test(NAME sdk.undefined_symbol_load COMMAND ${SIXMAT_EXPECT}
+  --contains "cannot load plugin library: undefined symbol: probe::missing_piece(double const&)"
+  --lacks "Bad file descriptor" --lacks "_ZN5probe" --lacks "libsixmat_undefinedsym.so: undefined"
+  --run ${SIXMAT_EXECUTABLE} plugins --plugin-path ${SIXMAT_UNDEFINED_DIR})
+set_tests_properties(sdk.undefined_symbol_load PROPERTIES TIMEOUT 60 ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+
 # --- conform's own input errors -----------------------------------------------------
-set(SIXMAT_EXPECT ${CMAKE_COMMAND} -P ${PROJECT_SOURCE_DIR}/tests/apps/expect.cmake --)
 add_test(NAME conform.unknown_plugin COMMAND ${SIXMAT_EXPECT} --code 2 --contains "no plugin 'nosuchplugin'"
   --run ${SIXMAT_EXECUTABLE} conform nosuchplugin)
 add_test(NAME conform.unknown_set_key COMMAND ${SIXMAT_EXPECT} --code 2
@@ -87,6 +123,11 @@ add_test(NAME sdk.new_plugin_refusals COMMAND ${SIXMAT_EXPECT} --code 2
 add_test(NAME sdk.new_plugin_taken_name COMMAND ${SIXMAT_EXPECT} --code 2
   --contains "'roller' is a plugin of sixmat itself" --run ${SIXMAT_EXECUTABLE} new-plugin roller ${CMAKE_CURRENT_BINARY_DIR}/taken)
 find_package(GTest QUIET)
+add_test(NAME sdk.new_plugin_names
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/new_plugin_names_test.sh ${SIXMAT_EXECUTABLE} "${CMAKE_CXX_COMPILER}"
+          ${CMAKE_CURRENT_BINARY_DIR}/new_plugin_names ${PROJECT_SOURCE_DIR}/include
+          "$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>")
+set_tests_properties(sdk.new_plugin_names PROPERTIES TIMEOUT 120)
 add_test(NAME sdk.install_two_prefixes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/install_test "${CMAKE_CXX_COMPILER}" "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}")
