@@ -459,3 +459,13 @@ add_test(NAME app.completion.bash
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh ${SIXMAT_BIN}
           ${PROJECT_SOURCE_DIR}/scripts/completion/sixmat.bash ${CMAKE_CURRENT_BINARY_DIR}/out_completion)
 set_tests_properties(app.completion.bash PROPERTIES TIMEOUT 60 ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+
+# --- a divergence after leaving the terrain says so first ---------------------------
+# The Roller run past the end of roller_flat (it leaves the road at step
+# 1,948, then its drive spins the wheels apart in the void), outputs off.
+sixmat_app_test(roller_flat_past_the_end CODE 1
+  MATCH "runtime failure: entity 'roller' left the terrain at step [0-9,]+; then during step [0-9]+ "
+  RUN run ${PROJECT_SOURCE_DIR}/worlds/roller_flat.toml --steps 3000 --quiet
+      --out ${CMAKE_CURRENT_BINARY_DIR}/roller_flat_past_the_end
+      --set "output.trajectory=\"\"" --set "output.image=\"\"" --set "output.metrics=\"\""
+      --set "output.plots=\"\"" --set "output.animation=\"\"")

@@ -51,6 +51,28 @@ TEST(MethodsDivergence, RunawayStretchIsReported) {
   EXPECT_NE(message.find("below the predicted stability limit"), std::string::npos) << message;
 }
 
+// The likely cause reads the bonds of the entity that diverged, not the
+// world's stiffest: an Inchworm thrown apart beside the stiffer Roller.
+TEST(MethodsDivergence, TheCauseGivesTheDivergedEntitysOwnFigures) {
+  auto w = shipped_world("menagerie.toml");
+  run(*w, 5);
+  const EntitySlot* worm = nullptr;
+  const EntitySlot* roller = nullptr;
+  for (const EntitySlot& e : w->layout.entities) {
+    if (e.plugin == "inchworm" && !worm) worm = &e;
+    if (e.plugin == "roller") roller = &e;
+  }
+  ASSERT_TRUE(worm && roller);
+  w->state.p(1, worm->block.first + 30) += 1e5;
+  std::string message;
+  ASSERT_FALSE(runs_stably(*w, kStretchCheckEvery, &message));
+  const std::size_t cause = message.find("likely cause: ");
+  ASSERT_NE(cause, std::string::npos) << message;
+  EXPECT_NE(message.find("in entity '" + worm->name + "', d = 0.95", cause), std::string::npos) << message;
+  EXPECT_EQ(message.find("'" + roller->name + "'"), std::string::npos) << message;
+  EXPECT_NE(message.find("stability limit 0.0951 "), std::string::npos) << message;  // the Inchworm's, not the Roller's 0.0270
+}
+
 // With the rows cut into parts (1 or 2 threads: each part checks its rows in
 // the commit job) or not (3 threads for two entities: one job for all), the
 // lowest particle with a runaway bond is reported at the same step.
