@@ -124,7 +124,8 @@ void check_param(const Checker& c, const ParamSpec& s, std::uint32_t k, std::set
   // A default is a value like any other: a world that leaves the key out
   // must not get what the same world writing it would be refused.
   const std::string def = shortest_text(s.default_number);
-  if ((s.type == ParamType::Number || s.type == ParamType::Integer) && (s.default_number < s.min || s.default_number > s.max)) {
+  const bool numeric = s.type == ParamType::Number || s.type == ParamType::Integer;
+  if (numeric && (s.default_number < s.min || s.default_number > s.max)) {
     c.refuse(named + " has the default " + def + ", outside its range " + range);
   }
   if (s.type == ParamType::Integer && std::floor(s.default_number) != s.default_number) {

@@ -31,7 +31,8 @@ Rgb entity_part_colour(int entity, int part) {
   return t < 0 ? darken(hue, -t) : lighten(hue, t);
 }
 
-std::pair<std::string, Rgb> PartColours::of(int entity, const std::string& name, const std::string& species) {
+std::pair<std::string, Rgb> PartColours::of(int entity, const std::string& name,
+                                            const std::string& species) {
   if (!by_entity_ || entity < 0) return {species, species_colour(species)};
   auto it = part_.find({entity, species});
   if (it == part_.end()) it = part_.emplace(std::pair{entity, species}, parts_of_[entity]++).first;

@@ -35,16 +35,19 @@ Outcome on_the_road(const Subject& s) {
       const double d = std::sqrt((road.colwise() - p.col(i)).colwise().squaredNorm().minCoeff());
       nearest = std::min(nearest, d);
       if (!(d < kOverlap)) continue;
-      if (++count <= kNamed) inside += (inside.empty() ? "" : ", ") + std::to_string(i) + " (" + number_text(d) + ")";
+      if (++count <= kNamed)
+        inside += (inside.empty() ? "" : ", ") + std::to_string(i) + " (" + number_text(d) + ")";
     }
     if (count > 0) {
-      return fail(placement_name(at) + " " + placement_text(w) + ": " + std::to_string(count) + " of " +
-                  std::to_string(p.cols()) + " particles start inside the road (nearer than 2 to a road particle): " +
-                  inside + (count > kNamed ? ", ..." : ""));
+      return fail(placement_name(at) + " " + placement_text(w) + ": " + std::to_string(count) +
+                  " of " + std::to_string(p.cols()) +
+                  " particles start inside the road (nearer than 2 to a road particle): " + inside +
+                  (count > kNamed ? ", ..." : ""));
     }
     ++placed;
   }
-  return pass(std::to_string(placed) + " placements load, the entity resting on the road in each: its nearest particle " +
+  return pass(std::to_string(placed) +
+              " placements load, the entity resting on the road in each: its nearest particle " +
               number_text(nearest) + " from a road particle (touching is 2)");
 }
 

@@ -13,8 +13,8 @@ namespace sixmat::conform {
 
 /// The checks every check of a world needs (in this order before them).
 inline const std::vector<std::string> kWorldNeeds = {
-    "descriptor", "create:defaults", "initial:finite", "initial:damping", "bonds:list_matches_rule",
-    "placement:on_the_road"};
+    "descriptor",      "create:defaults",         "initial:finite",
+    "initial:damping", "bonds:list_matches_rule", "placement:on_the_road"};
 
 void add_placement_checks(const Subject& s, std::vector<Check>& out);
 

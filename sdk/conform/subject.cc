@@ -94,7 +94,8 @@ double resting_height(const Eigen::Matrix3Xd& turned_local, const Eigen::Vector3
     const double x = turned_local(0, i) + across.x(), z = turned_local(2, i) + across.z();
     for (Eigen::Index j = 0; j < road.cols(); ++j) {
       const double dx = road(0, j) - x, dz = road(2, j) - z, flat = dx * dx + dz * dz;
-      if (flat < kTouching * kTouching) h = std::max(h, road(1, j) + std::sqrt(kTouching * kTouching - flat) - turned_local(1, i));
+      if (flat >= kTouching * kTouching) continue;
+      h = std::max(h, road(1, j) + std::sqrt(kTouching * kTouching - flat) - turned_local(1, i));
     }
   }
   if (std::isfinite(h)) return h;

@@ -70,7 +70,8 @@ TEST(MethodsDivergence, TheCauseGivesTheDivergedEntitysOwnFigures) {
   ASSERT_NE(cause, std::string::npos) << message;
   EXPECT_NE(message.find("in entity '" + worm->name + "', d = 0.95", cause), std::string::npos) << message;
   EXPECT_EQ(message.find("'" + roller->name + "'"), std::string::npos) << message;
-  EXPECT_NE(message.find("stability limit 0.0951 "), std::string::npos) << message;  // the Inchworm's, not the Roller's 0.0270
+  // The Inchworm's limit, not the Roller's 0.0270.
+  EXPECT_NE(message.find("stability limit 0.0951 "), std::string::npos) << message;
 }
 
 // With the rows cut into parts (1 or 2 threads: each part checks its rows in

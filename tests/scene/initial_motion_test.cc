@@ -265,7 +265,9 @@ plugin = "inchworm"
   }
   // Seed 5's copy 1 is not seed 6's copy 0 (nor any copy of it).
   auto next = build(crowd(6));
-  for (const EntitySlot& e : next->layout.entities) EXPECT_FALSE(same_bits(cols(w->state.p, b), cols(next->state.p, e)));
+  for (const EntitySlot& e : next->layout.entities) {
+    EXPECT_FALSE(same_bits(cols(w->state.p, b), cols(next->state.p, e)));
+  }
 }
 
 TEST(Jitter, NoTwoSeedCopyPairsShareAStream) {
