@@ -57,6 +57,7 @@ set_target_properties(sixmat_plugin_api PROPERTIES EXPORT_NAME plugin_api)
 
 # The floors, bottom up (docs/architecture.md).
 add_subdirectory(kernel)
+add_subdirectory(plugins/formula)
 add_subdirectory(scene)
 add_subdirectory(io)
 add_subdirectory(analysis)

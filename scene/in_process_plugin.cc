@@ -37,7 +37,8 @@ void check_keys(const std::string& entity, const std::vector<EntityKey>& keys) {
 
 }  // namespace
 
-std::unique_ptr<LoadedPlugin> LoadedPlugin::in_process(const std::string& entity, const EntityFactory& factory) {
+std::unique_ptr<LoadedPlugin> LoadedPlugin::in_process(const std::string& entity, const EntityFactory& factory,
+                                                       const char* plugin) {
   if (!factory.create) {
     throw PluginLoadError("entity '" + entity + "' (plugin " + kInProcessPlugin + "): no create function");
   }
@@ -53,7 +54,7 @@ std::unique_ptr<LoadedPlugin> LoadedPlugin::in_process(const std::string& entity
   PluginDescriptor& d = tables->descriptor;
   d.api_version = kPluginApiVersion;
   d.descriptor_size = sizeof(PluginDescriptor);
-  d.name = kInProcessPlugin;
+  d.name = plugin;
   d.version = tables->version.c_str();
   d.kind = PluginKind::Entity;
   d.params = tables->specs.data();
@@ -91,6 +92,11 @@ const LoadedPlugin& PluginRegistry::load_entity(const std::string& name, const s
                           "\": TheClass}); docs/python.md)");
   }
   return *in_process_loaded_.emplace(entity, LoadedPlugin::in_process(entity, f->second)).first->second;
+}
+
+const LoadedPlugin& PluginRegistry::load_formula(const std::string& entity, const EntityFactory& factory) {
+  formula_loaded_.push_back(LoadedPlugin::in_process(entity, factory, "formula"));
+  return *formula_loaded_.back();
 }
 
 std::vector<std::string> PluginRegistry::unused_in_process() const {

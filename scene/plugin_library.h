@@ -30,7 +30,9 @@ class LoadedPlugin {
                const PluginDescriptor* descriptor, std::filesystem::path file);
   /// The in-process entity of the [[entity]] `entity`. Throws PluginLoadError
   /// for a malformed declaration of keys.
-  static std::unique_ptr<LoadedPlugin> in_process(const std::string& entity, const EntityFactory& factory);
+  /// `plugin` is the name the world file gives (kInProcessPlugin, or "formula").
+  static std::unique_ptr<LoadedPlugin> in_process(const std::string& entity, const EntityFactory& factory,
+                                                  const char* plugin = kInProcessPlugin);
 
   const PluginDescriptor& descriptor() const { return *descriptor_; }
   const std::filesystem::path& file() const { return file_; }  ///< empty in-process
@@ -87,6 +89,9 @@ class PluginRegistry {
   /// for kInProcessPlugin the factory of that entity (PluginLoadError when
   /// there is none), otherwise load(name).
   const LoadedPlugin& load_entity(const std::string& name, const std::string& entity);
+  /// The entity of a formula file for the [[entity]] `entity` (made by
+  /// formula_plugin.h), kept as long as the registry.
+  const LoadedPlugin& load_formula(const std::string& entity, const EntityFactory& factory);
   /// The in-process entities that no load_entity asked for.
   std::vector<std::string> unused_in_process() const;
 
@@ -100,6 +105,7 @@ class PluginRegistry {
   std::map<std::string, std::unique_ptr<LoadedPlugin>> loaded_;
   EntityFactories in_process_;
   std::map<std::string, std::unique_ptr<LoadedPlugin>> in_process_loaded_;  // by entity name
+  std::vector<std::unique_ptr<LoadedPlugin>> formula_loaded_;  // one per [[entity]] table
 };
 
 /// Opens and checks one plugin file (used by load; exposed for tests).

@@ -9,6 +9,7 @@
 
 #include "sixmat/bounded_read.h"
 #include "entity_tables.h"
+#include "formula_plugin.h"
 #include "initial_tables.h"
 #include "part_names.h"
 #include "settings_tables.h"
@@ -74,6 +75,7 @@ const LoadedPlugin* read_plugin(TomlReader& in, const toml::table& t, const Sour
                                       std::to_string(kMaxNameLength) + " characters");
     return nullptr;
   }
+  if (entity && *name == "formula") return read_formula_plugin(in, t, table_at, registry, *entity);
   try {
     const LoadedPlugin& p = entity ? registry.load_entity(*name, *entity) : registry.load(*name);
     if (p.descriptor().kind != kind) {
