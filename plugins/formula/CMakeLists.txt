@@ -5,6 +5,7 @@ add_library(sixmat_formula STATIC
   parser.cc
   compiler.cc
   evaluator.cc
+  block_evaluator.cc
   formula_entity.cc
   formula_factory.cc)
 target_link_libraries(sixmat_formula PUBLIC sixmat::plugin_api)

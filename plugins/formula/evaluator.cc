@@ -6,13 +6,6 @@ namespace sixmat::formula {
 
 namespace {
 
-// The paper's norm, with zero for the zero vector (docs/model.md section 8).
-Value norm_of(const Value& x) {
-  const double len = std::sqrt(x.x * x.x + x.y * x.y + x.z * x.z);
-  if (len == 0.0) return {};
-  return {x.x / len, x.y / len, x.z / len};
-}
-
 double component(const Value& v, int axis) { return axis == 0 ? v.x : axis == 1 ? v.y : v.z; }
 
 // An index the compiler proved inside the entity; anything else reads as
@@ -51,82 +44,9 @@ Value Evaluator::eval(int id, Frame& f) const {
     case Op::P0: return column(f.p0, index_of(eval(n.a, f).x, prog_.count));
     case Op::Comp: return {component(eval(n.a, f), n.c), 0, 0};
     case Op::MakeVec: return {eval(n.a, f).x, eval(n.b, f).x, eval(n.c, f).x};
-    case Op::Neg: {
-      const Value a = eval(n.a, f);
-      return {-a.x, -a.y, -a.z};
-    }
-    case Op::Add: {
-      const Value a = eval(n.a, f), b = eval(n.b, f);
-      return {a.x + b.x, a.y + b.y, a.z + b.z};
-    }
-    case Op::Sub: {
-      const Value a = eval(n.a, f), b = eval(n.b, f);
-      return {a.x - b.x, a.y - b.y, a.z - b.z};
-    }
-    case Op::Mul: return {eval(n.a, f).x * eval(n.b, f).x, 0, 0};
-    case Op::Div: return {eval(n.a, f).x / eval(n.b, f).x, 0, 0};
-    case Op::MulSV: {
-      const double s = eval(n.a, f).x;
-      const Value b = eval(n.b, f);
-      return {s * b.x, s * b.y, s * b.z};
-    }
-    case Op::MulVS: {
-      const Value a = eval(n.a, f);
-      const double s = eval(n.b, f).x;
-      return {a.x * s, a.y * s, a.z * s};
-    }
-    case Op::DivVS: {
-      const Value a = eval(n.a, f);
-      const double s = eval(n.b, f).x;
-      return {a.x / s, a.y / s, a.z / s};
-    }
-    case Op::Not: return {eval(n.a, f).x != 0.0 ? 0.0 : 1.0, 0, 0};
     case Op::And: return {eval(n.a, f).x != 0.0 && eval(n.b, f).x != 0.0 ? 1.0 : 0.0, 0, 0};
     case Op::Or: return {eval(n.a, f).x != 0.0 || eval(n.b, f).x != 0.0 ? 1.0 : 0.0, 0, 0};
-    case Op::Lt: return {eval(n.a, f).x < eval(n.b, f).x ? 1.0 : 0.0, 0, 0};
-    case Op::Le: return {eval(n.a, f).x <= eval(n.b, f).x ? 1.0 : 0.0, 0, 0};
-    case Op::Gt: return {eval(n.a, f).x > eval(n.b, f).x ? 1.0 : 0.0, 0, 0};
-    case Op::Ge: return {eval(n.a, f).x >= eval(n.b, f).x ? 1.0 : 0.0, 0, 0};
-    case Op::Eq: return {eval(n.a, f).x == eval(n.b, f).x ? 1.0 : 0.0, 0, 0};
-    case Op::Ne: return {eval(n.a, f).x != eval(n.b, f).x ? 1.0 : 0.0, 0, 0};
     case Op::Select: return eval(n.a, f).x != 0.0 ? eval(n.b, f) : eval(n.c, f);
-    case Op::Sqrt: return {std::sqrt(eval(n.a, f).x), 0, 0};
-    case Op::Sin: return {std::sin(eval(n.a, f).x), 0, 0};
-    case Op::Cos: return {std::cos(eval(n.a, f).x), 0, 0};
-    case Op::Tan: return {std::tan(eval(n.a, f).x), 0, 0};
-    case Op::Exp: return {std::exp(eval(n.a, f).x), 0, 0};
-    case Op::Log: return {std::log(eval(n.a, f).x), 0, 0};
-    case Op::Abs: return {std::fabs(eval(n.a, f).x), 0, 0};
-    case Op::Floor: return {std::floor(eval(n.a, f).x), 0, 0};
-    case Op::Mod: {
-      const double b = eval(n.b, f).x;
-      double r = std::fmod(eval(n.a, f).x, b);
-      if (r < 0.0) r += b;
-      return {r, 0, 0};
-    }
-    case Op::Min2: {  // std::min(a, b): b only when b < a
-      const double a = eval(n.a, f).x, b = eval(n.b, f).x;
-      return {b < a ? b : a, 0, 0};
-    }
-    case Op::Max2: {  // std::max(a, b): b only when a < b
-      const double a = eval(n.a, f).x, b = eval(n.b, f).x;
-      return {a < b ? b : a, 0, 0};
-    }
-    case Op::Atan2: return {std::atan2(eval(n.a, f).x, eval(n.b, f).x), 0, 0};
-    case Op::Pow: return {std::pow(eval(n.a, f).x, eval(n.b, f).x), 0, 0};
-    case Op::Length: {
-      const Value a = eval(n.a, f);
-      return {std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z), 0, 0};
-    }
-    case Op::Norm: return norm_of(eval(n.a, f));
-    case Op::Dot: {
-      const Value a = eval(n.a, f), b = eval(n.b, f);
-      return {a.x * b.x + a.y * b.y + a.z * b.z, 0, 0};
-    }
-    case Op::Cross: {
-      const Value a = eval(n.a, f), b = eval(n.b, f);
-      return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-    }
     case Op::Sum:
     case Op::MinOver:
     case Op::MaxOver:
@@ -178,8 +98,12 @@ Value Evaluator::eval(int id, Frame& f) const {
                                                                   Eigen::Vector3d(u.x, u.y, u.z), r);
       return {hit ? 1.0 : 0.0, 0, 0};
     }
+    default: break;
   }
-  return {};
+  const Value a = n.a >= 0 ? eval(n.a, f) : Value{};
+  const Value b = n.b >= 0 ? eval(n.b, f) : Value{};
+  const Value c = n.c >= 0 ? eval(n.c, f) : Value{};
+  return apply(n, a, b, c);
 }
 
 }  // namespace sixmat::formula

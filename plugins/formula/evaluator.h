@@ -6,14 +6,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "apply.h"
 #include "program.h"
 #include "sixmat/queries.h"
 
 namespace sixmat::formula {
-
-struct Value {
-  double x = 0.0, y = 0.0, z = 0.0;
-};
 
 /// What a formula reads. The arrays are 3 x count, column-major (own block,
 /// local indices); world_p is the whole world's positions (for the road).

@@ -21,7 +21,14 @@ Frame load_frame(const Program& prog, const double* p0) {
 }  // namespace
 
 FormulaEntity::FormulaEntity(std::shared_ptr<const Program> program)
-    : prog_(std::move(program)), eval_(*prog_), frame_(*prog_), observed_(prog_->observables.size(), 0.0) {
+    : prog_(std::move(program)),
+      eval_(*prog_),
+      block_(*prog_, eval_),
+      frame_(*prog_),
+      r_groups_(groups(prog_->R)),
+      m_groups_(groups(prog_->M)),
+      values_(static_cast<std::size_t>(prog_->count)),
+      observed_(prog_->observables.size(), 0.0) {
   part_of_.assign(static_cast<std::size_t>(prog_->count), -1);
   for (std::size_t k = prog_->part_members.size(); k-- > 0;) {
     for (std::size_t i = 0; i < part_of_.size(); ++i) {
@@ -130,35 +137,46 @@ void FormulaEntity::bind_step(const StepContext& ctx) {
   frame_.new_call();
 }
 
+std::vector<FormulaEntity::Group> FormulaEntity::groups(const std::vector<int>& rule) {
+  std::vector<Group> out;
+  for (std::size_t i = 0; i < rule.size(); ++i) {
+    if (rule[i] < 0) continue;  // no rule: R = 0 (zeroed by the kernel), M = m (already there)
+    Group* g = nullptr;
+    for (Group& h : out) {
+      if (h.node == rule[i]) g = &h;
+    }
+    if (!g) {
+      out.push_back({rule[i], {}});
+      g = &out.back();
+    }
+    g->particles.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+void FormulaEntity::run_groups(const std::vector<Group>& groups, MutableColumns out) {
+  for (const Group& g : groups) {
+    const int n = static_cast<int>(g.particles.size());
+    block_.eval(g.node, g.particles.data(), n, values_.data(), frame_);
+    for (int e = 0; e < n; ++e) {
+      double* c = out.data() + 3 * static_cast<std::ptrdiff_t>(g.particles[static_cast<std::size_t>(e)]);
+      const Value& x = values_[static_cast<std::size_t>(e)];
+      c[0] = x.x;
+      c[1] = x.y;
+      c[2] = x.z;
+    }
+  }
+}
+
 void FormulaEntity::react(const StepContext& ctx, MutableColumns r) {
   bind_step(ctx);
-  for (int i = 0; i < prog_->count; ++i) {
-    const int node = prog_->R[static_cast<std::size_t>(i)];
-    if (node < 0) continue;  // R = 0, as the kernel zeroed it
-    frame_.i = i;
-    frame_.new_particle();
-    const Value x = eval_.eval(node, frame_);
-    double* c = r.data() + 3 * static_cast<std::ptrdiff_t>(i);
-    c[0] = x.x;
-    c[1] = x.y;
-    c[2] = x.z;
-  }
+  run_groups(r_groups_, r);
   for (std::size_t k = 0; k < observed_.size(); ++k) observed_[k] = eval_.number(prog_->observables[k], frame_);
 }
 
 void FormulaEntity::remember(const StepContext& ctx, MutableColumns m_next) {
   bind_step(ctx);
-  for (int i = 0; i < prog_->count; ++i) {
-    const int node = prog_->M[static_cast<std::size_t>(i)];
-    if (node < 0) continue;  // M = m, already in m_next
-    frame_.i = i;
-    frame_.new_particle();
-    const Value x = eval_.eval(node, frame_);
-    double* c = m_next.data() + 3 * static_cast<std::ptrdiff_t>(i);
-    c[0] = x.x;
-    c[1] = x.y;
-    c[2] = x.z;
-  }
+  run_groups(m_groups_, m_next);
 }
 
 const char* FormulaEntity::part_name(int i) const {

@@ -4,6 +4,7 @@
 
 #include <memory>
 
+#include "block_evaluator.h"
 #include "evaluator.h"
 #include "program.h"
 #include "sixmat/plugin_api.h"
@@ -31,9 +32,20 @@ class FormulaEntity final : public Entity {
   bool pair_rule(const std::vector<int>& rule, int i, int j, const ConstColumns& p0) const;
   void bind_step(const StepContext& ctx);
 
+  // The particles that share one rule, ascending: evaluated as one block.
+  struct Group {
+    int node = -1;
+    std::vector<int> particles;
+  };
+  static std::vector<Group> groups(const std::vector<int>& rule);
+  void run_groups(const std::vector<Group>& groups, MutableColumns out);
+
   std::shared_ptr<const Program> prog_;
   Evaluator eval_;
+  BlockEvaluator block_;
   Frame frame_;  // React and Remember: one call at a time per object
+  std::vector<Group> r_groups_, m_groups_;
+  std::vector<Value> values_;
   std::vector<double> observed_;
   std::vector<int> part_of_;  // first part holding i, -1 for none
 };
