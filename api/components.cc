@@ -5,6 +5,7 @@
 #include <limits>
 #include <toml++/toml.h>
 
+#include "formula_plugin.h"
 #include "plugin_library.h"
 #include "sixmat/simulation.h"
 #include "toml_values.h"
@@ -15,10 +16,25 @@ Component create_component(const std::string& plugin, const std::vector<std::pai
                            const std::vector<std::filesystem::path>& plugin_path, bool check_ranges) {
   PluginRegistry registry(plugin_search_path(plugin_path));
   const LoadedPlugin* loaded = nullptr;
-  try {
-    loaded = &registry.load(plugin);
-  } catch (const PluginLoadError& e) {
-    throw InputError({e.what()});
+  if (plugin == "formula") {
+    // An entity written as formulas (docs/formulas.md): the file key names it.
+    std::string file;
+    for (const auto& [key, value] : params) {
+      if (key != "file") continue;
+      try {
+        const toml::table t = toml::parse("file = " + value);
+        file = t["file"].value_or(std::string());
+      } catch (const toml::parse_error&) {
+      }
+    }
+    if (file.empty()) throw InputError({"plugin 'formula' needs file = \"FILE.formula\" (a TOML string)"});
+    loaded = &load_formula_file(file, registry);
+  } else {
+    try {
+      loaded = &registry.load(plugin);
+    } catch (const PluginLoadError& e) {
+      throw InputError({e.what()});
+    }
   }
   const PluginDescriptor& d = loaded->descriptor();
   const std::string source = "<" + plugin + " keys>";

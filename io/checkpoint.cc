@@ -42,12 +42,15 @@ constexpr std::size_t kMaxText = kMaxCheckpointBytes;
 bool printable(std::string_view s) { return is_printable_text(std::string(s), s.size()); }
 
 // A library plugin's name, or "python:ENTITY" for an entity made in-process
-// (LoadedPlugin::identity).
+// and "formula:ENTITY" for one written as formulas (LoadedPlugin::identity).
 bool is_plugin_identity(const std::string& id) {
-  const std::string in_process = std::string(kInProcessPlugin) + ":";
-  if (id.compare(0, in_process.size(), in_process) != 0) return is_plugin_name(id);
-  const std::string entity = id.substr(in_process.size());
-  return !entity.empty() && printable(entity);
+  for (const char* made : {kInProcessPlugin, "formula"}) {
+    const std::string prefix = std::string(made) + ":";
+    if (id.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string entity = id.substr(prefix.size());
+    return !entity.empty() && printable(entity);
+  }
+  return is_plugin_name(id);
 }
 
 void put_section(ByteWriter& out, std::uint32_t tag, const std::string& body) {

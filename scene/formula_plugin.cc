@@ -10,6 +10,41 @@ namespace sixmat {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// The text of a formula file, or the reason it cannot be read.
+std::string read_formula_text(const fs::path& file) {
+  try {
+    return read_bounded_file(file, formula::kMaxFormulaBytes, "the formula file");
+  } catch (const FileReadError& e) {
+    if (!e.too_large()) throw;
+    throw FileReadError(file.string() + ": the formula file has " + std::to_string(e.size()) +
+                            " bytes; the limit is " + std::to_string(formula::kMaxFormulaBytes),
+                        true, e.size());
+  }
+}
+
+}  // namespace
+
+const LoadedPlugin& load_formula_file(const fs::path& file, PluginRegistry& registry, const std::string& entity) {
+  std::string text;
+  try {
+    text = read_formula_text(file);
+  } catch (const FileReadError& e) {
+    throw InputError({e.what()});
+  }
+  EntityFactory factory;
+  std::vector<std::string> errors;
+  if (!formula::make_formula_factory(file.lexically_normal().string(), text, factory, errors)) {
+    throw InputError(std::move(errors));
+  }
+  try {
+    return registry.load_formula(entity, factory);
+  } catch (const PluginLoadError& e) {
+    throw InputError({e.what()});
+  }
+}
+
 const LoadedPlugin* read_formula_plugin(TomlReader& in, const toml::table& t, const SourcePlace& table_at,
                                         PluginRegistry& registry, const std::string& entity) {
   const toml::node* n = t.get("file");
@@ -27,12 +62,9 @@ const LoadedPlugin* read_formula_plugin(TomlReader& in, const toml::table& t, co
   if (file.is_relative()) file = fs::path(in.file()).parent_path() / file;
   std::string text;
   try {
-    text = read_bounded_file(file, formula::kMaxFormulaBytes, "the formula file");
+    text = read_formula_text(file);
   } catch (const FileReadError& e) {
-    in.errors().add(in.place(*n), e.too_large() ? "the formula file " + file.string() + " has " +
-                                                      std::to_string(e.size()) + " bytes; the limit is " +
-                                                      std::to_string(formula::kMaxFormulaBytes)
-                                                : std::string(e.what()));
+    in.errors().add(in.place(*n), e.what());
     return nullptr;
   }
   EntityFactory factory;

@@ -1,6 +1,7 @@
 // `sixmat conform NAME`: the plugin checked against the contract
 // (sdk/conform/), one line per check; exit 0 only when every check passes.
 #include <cstdio>
+#include <filesystem>
 #include <exception>
 
 #include "cli.h"
@@ -11,7 +12,7 @@ namespace sixmat::cli {
 
 namespace {
 const char* kConformHelp =
-    "usage: sixmat conform NAME [--plugin-path DIR]... [--set KEY=VALUE]...\n"
+    "usage: sixmat conform NAME|FILE.formula [--plugin-path DIR]... [--set KEY=VALUE]...\n"
     "\n"
     "Checks the entity or terrain plugin NAME against the plugin contract and\n"
     "prints one line per check: PASS, FAIL with the reason and the particle or\n"
@@ -42,6 +43,12 @@ int conform_command(const std::vector<std::string>& argv) {
   if (args.positionals().size() != 1) throw UsageError{"expected one plugin name"};
   conform::Options options;
   options.plugin = args.positionals()[0];
+  // An entity written as formulas (docs/formulas.md): its file, made absolute
+  // so that every check's world finds it.
+  if (options.plugin.size() > 8 && options.plugin.rfind(".formula") == options.plugin.size() - 8) {
+    options.set.emplace_back("file", "\"" + std::filesystem::absolute(options.plugin).string() + "\"");
+    options.plugin = "formula";
+  }
   for (const std::string& p : args.values("plugin-path")) options.plugin_path.emplace_back(p);
   for (const std::string& s : args.values("set")) {
     const auto eq = s.find('=');

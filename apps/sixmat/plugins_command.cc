@@ -11,12 +11,13 @@ namespace sixmat::cli {
 
 namespace {
 const char* kPluginsHelp =
-    "usage: sixmat plugins [--plugin-path DIR]...\n"
+    "usage: sixmat plugins [--plugin-path DIR]... [FILE.formula]...\n"
     "\n"
     "Lists every plugin on the search path (--plugin-path, SIXMAT_PLUGIN_PATH,\n"
     "<exe>/../lib/sixmat/plugins, the build tree), its kind, version and API\n"
     "version, and its declared keys with type, default, range and unit.\n"
-    "Plugins the loader refuses are listed with the reason.\n";
+    "Plugins the loader refuses are listed with the reason. Given formula files\n"
+    "(docs/formulas.md), lists each one's entity and keys instead.\n";
 
 }  // namespace
 
@@ -30,7 +31,17 @@ int plugins_command(const std::vector<std::string>& argv) {
   for (const std::string& p : args.values("plugin-path")) extra.emplace_back(p);
   std::printf("search path:\n");
   for (const auto& dir : plugin_search_path(extra)) std::printf("  %s\n", dir.c_str());
-  const std::vector<PluginInfo> found = find_plugins(extra);
+  std::vector<PluginInfo> found;
+  // Formula files named on the command line (docs/formulas.md): their keys as a plugin's.
+  for (const std::string& file : args.positionals()) {
+    try {
+      found.push_back(formula_plugin_info(file));
+    } catch (const InputError& e) {
+      for (const std::string& line : e.messages()) std::fprintf(stderr, "sixmat: error: %s\n", line.c_str());
+      return kBadInput;
+    }
+  }
+  if (args.positionals().empty()) found = find_plugins(extra);
   if (found.empty()) std::printf("no plugins found\n");
   for (const PluginInfo& p : found) {
     if (!p.refused.empty()) {

@@ -132,6 +132,11 @@ struct RunFigures {
 /// environment and the default folders.
 SIXMAT_API std::vector<PluginInfo> find_plugins(const std::vector<std::filesystem::path>& extra = {});
 
+/// The entity of formula file `file` (docs/formulas.md) as find_plugins
+/// lists a plugin: name "formula", its version and declared keys (the file
+/// key first). Throws InputError when the file cannot be read or compiled.
+SIXMAT_API PluginInfo formula_plugin_info(const std::filesystem::path& file);
+
 /// The search path that find_plugins and loading use.
 SIXMAT_API std::vector<std::filesystem::path> plugin_search_path(const std::vector<std::filesystem::path>& extra = {});
 

@@ -237,7 +237,9 @@ class Parser {
       ++at_;
       return;
     }
-    if (peek().kind == Tok::End || peek().kind == Tok::Newline) {
+    // The end, or a line that starts a new statement (column 1): the
+    // bracket was never closed.
+    if (peek().kind == Tok::End || peek().kind == Tok::Newline || (peek().pos.col == 1 && peek().pos.line > opened.line)) {
       fail(opened, std::string("unbalanced bracket: this is never closed by '") + closer + "'");
     }
     fail(peek().pos, std::string("expected '") + closer + "' " + why + ", found " + describe(peek()));

@@ -14,6 +14,13 @@ namespace sixmat::conform {
 namespace {
 
 PluginInfo find(const Options& o) {
+  if (o.plugin == "formula") {  // an entity written as formulas: its file key names it
+    for (const auto& [key, value] : o.set) {
+      if (key != "file" || value.size() < 2 || value.front() != '"' || value.back() != '"') continue;
+      return formula_plugin_info(value.substr(1, value.size() - 2));
+    }
+    throw InputError({"plugin 'formula' needs --set file=\"FILE.formula\" (or the file as the name)"});
+  }
   std::string names;
   for (PluginInfo& p : find_plugins(o.plugin_path)) {
     if (p.name == o.plugin) return p;

@@ -24,7 +24,11 @@ import os, sys
 s = open(sys.argv[1]).read()
 open(sys.argv[2], "w").write(s.replace(os.environ["FROM"], os.environ["TO"], 1))' "$good" "$out/entities/bad.formula"
   for command in check run; do
-    "$sixmat" "$command" "$out/world.toml" --quiet --out "$out/run" >"$out/$name.out" 2>"$out/$name.err"
+    if [ "$command" = check ]; then
+      "$sixmat" check "$out/world.toml" >"$out/$name.out" 2>"$out/$name.err"
+    else
+      "$sixmat" run "$out/world.toml" --quiet --out "$out/run" >"$out/$name.out" 2>"$out/$name.err"
+    fi
     local status=$?
     if [ "$status" -ne 2 ]; then fail "$name ($command): exit $status, expected 2"; cat "$out/$name.err"; continue; fi
     grep -qF -- "bad.formula:$place: $words" "$out/$name.err" \
@@ -46,7 +50,7 @@ corrupt division_by_zero 'let gamma = 1 - beta' 'let gamma = 1 / beta' "$(line_o
 
 # The good file passes the same check.
 cp "$good" "$out/entities/bad.formula"
-"$sixmat" check "$out/world.toml" --quiet >"$out/good.out" 2>&1 || { fail "the good file: exit $?"; cat "$out/good.out"; }
+"$sixmat" check "$out/world.toml" >"$out/good.out" 2>&1 || { fail "the good file: exit $?"; cat "$out/good.out"; }
 
 [ "$failures" -eq 0 ] || { echo "$failures failures"; exit 1; }
 echo "all refusals hold"
