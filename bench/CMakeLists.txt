@@ -10,6 +10,13 @@ target_compile_definitions(product_bench PRIVATE
   SIXMAT_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 sixmat_needs_product_plugins(product_bench)
 
+# formula_bench: the formula worlds (worlds/formula_*.toml) against their C++
+# twins in one run, one thread; Markdown summary with the ratios.
+add_executable(formula_bench formula_bench.cc)
+target_link_libraries(formula_bench PRIVATE sixmat::sixmat benchmark::benchmark)
+target_compile_definitions(formula_bench PRIVATE SIXMAT_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+sixmat_needs_product_plugins(formula_bench)
+
 # scale_bench: the crowd worlds through the public API on 1 and 2
 # threads; Markdown summary with the targets, memory and load times.
 add_executable(scale_bench scale_bench.cc)

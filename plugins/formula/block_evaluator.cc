@@ -142,11 +142,52 @@ BlockEvaluator::BlockEvaluator(const Program& prog, const Evaluator& scalar)
 }
 
 void BlockEvaluator::scalar_each(int node, const int* idx, int n, Value* out, Frame& f) {
+  if (bound_ >= 0) {  // lists of k: i stays, and so do the lets of i
+    double& k = f.vars[static_cast<std::size_t>(bound_)];
+    for (int e = 0; e < n; ++e) {
+      k = idx[e];
+      out[e] = scalar_.eval(node, f);
+    }
+    return;
+  }
   for (int e = 0; e < n; ++e) {
     f.i = idx[e];
     f.new_particle();
     out[e] = scalar_.eval(node, f);
   }
+}
+
+Value BlockEvaluator::reduce(int id, Frame& f) {
+  const Node& nd = prog_.nodes[static_cast<std::size_t>(id)];
+  const double lo = std::ceil(scalar_.eval(nd.a, f).x), hi = std::floor(scalar_.eval(nd.b, f).x);
+  if (!(lo <= hi)) return {};
+  const std::size_t mark = arena_.mark();
+  const int n = static_cast<int>(hi - lo) + 1;  // the compiler bounds the range to 10^7 values
+  int* ks = arena_.take<int>(static_cast<std::size_t>(n));
+  for (int e = 0; e < n; ++e) ks[e] = static_cast<int>(lo) + e;
+  Value* x = arena_.take<Value>(static_cast<std::size_t>(n));
+  const int saved = bound_;
+  const double saved_k = f.vars[static_cast<std::size_t>(nd.d)];
+  bound_ = nd.d;
+  eval(nd.c, ks, n, x, f);
+  bound_ = saved;
+  f.vars[static_cast<std::size_t>(nd.d)] = saved_k;
+  // Folded as the one-particle evaluator folds: from 0, in ascending k; ties to the first.
+  Value acc{};
+  double best = 0.0;
+  for (int e = 0; e < n; ++e) {
+    if (nd.op == Op::Sum) {
+      acc = {acc.x + x[e].x, acc.y + x[e].y, acc.z + x[e].z};
+    } else {
+      const bool lower = nd.op == Op::MinOver || nd.op == Op::ArgMin;
+      if (e == 0 || (lower ? x[e].x < best : x[e].x > best)) {
+        best = x[e].x;
+        acc.x = nd.op == Op::MinOver || nd.op == Op::MaxOver ? x[e].x : static_cast<double>(ks[e]);
+      }
+    }
+  }
+  arena_.release(mark);
+  return acc;
 }
 
 void BlockEvaluator::eval(int id, const int* idx, int n, Value* out, Frame& f) {
@@ -158,12 +199,21 @@ void BlockEvaluator::eval(int id, const int* idx, int n, Value* out, Frame& f) {
     for (int e = 0; e < n; ++e) out[e] = x;
     return;
   }
-  if (const int t = table_of_[k]; t >= 0) {
+  if (const int t = table_of_[k]; t >= 0 && bound_ < 0) {
     const Value* table = tables_[static_cast<std::size_t>(t)].data();
     for (int e = 0; e < n; ++e) out[e] = table[idx[e]];
     return;
   }
-  if (scalar_only_[k] || nd.op == Op::J || nd.op == Op::Var || n < kSmallList) {
+  if (bound_ >= 0 && nd.op == Op::I) {
+    for (int e = 0; e < n; ++e) out[e] = {f.i, 0, 0};
+    return;
+  }
+  if (nd.op == Op::Var) {
+    const bool listed = nd.a == bound_;
+    for (int e = 0; e < n; ++e) out[e] = {listed ? static_cast<double>(idx[e]) : f.vars[static_cast<std::size_t>(nd.a)], 0, 0};
+    return;
+  }
+  if (scalar_only_[k] || nd.op == Op::J || n < kSmallList) {
     scalar_each(id, idx, n, out, f);
     return;
   }
@@ -183,6 +233,11 @@ void BlockEvaluator::eval(int id, const int* idx, int n, Value* out, Frame& f) {
     return {kid(which), 1};
   };
   const int count = prog_.count;
+  // Node `which` is the variable the list holds (i, or the bound index).
+  auto lists = [&](int which) {
+    const Node& w = prog_.nodes[static_cast<std::size_t>(which)];
+    return bound_ < 0 ? w.op == Op::I : (w.op == Op::Var && w.a == bound_);
+  };
 
   switch (nd.op) {
     case Op::I:
@@ -194,7 +249,7 @@ void BlockEvaluator::eval(int id, const int* idx, int n, Value* out, Frame& f) {
     case Op::M:
     case Op::P0: {
       const double* src = source(nd, f);
-      if (prog_.nodes[static_cast<std::size_t>(nd.a)].op == Op::I) {  // the particle's own: no index list
+      if (lists(nd.a)) {  // the list's own particles: no index values
         for (int e = 0; e < n; ++e) out[e] = column(src, idx[e]);
         break;
       }
@@ -204,8 +259,7 @@ void BlockEvaluator::eval(int id, const int* idx, int n, Value* out, Frame& f) {
     }
     case Op::Comp: {
       const Node& v = prog_.nodes[static_cast<std::size_t>(nd.a)];
-      const bool own = (v.op == Op::P || v.op == Op::V || v.op == Op::M || v.op == Op::P0) &&
-                       prog_.nodes[static_cast<std::size_t>(v.a)].op == Op::I;
+      const bool own = (v.op == Op::P || v.op == Op::V || v.op == Op::M || v.op == Op::P0) && lists(v.a);
       if (own) {  // p(i, 2) and the like: one read per element
         const double* src = source(v, f) + nd.c;
         for (int e = 0; e < n; ++e) out[e] = {src[3 * static_cast<std::ptrdiff_t>(idx[e])], 0, 0};

@@ -21,6 +21,10 @@ class BlockEvaluator {
   /// out[e] = the value of `node` for particle idx[e], e < n.
   void eval(int node, const int* idx, int n, Value* out, Frame& f);
 
+  /// A reduction (sum, min, max, argmin, argmax) of node `node`: its body
+  /// over the whole range as one block, then folded in ascending k.
+  Value reduce(int node, Frame& f);
+
   /// Below this many particles a list is evaluated particle by particle
   /// (a node's visit costs more than its few elements).
   static constexpr int kSmallList = 8;
@@ -52,6 +56,7 @@ class BlockEvaluator {
   };
 
   void scalar_each(int node, const int* idx, int n, Value* out, Frame& f);
+  int bound_ = -1;  // -1: lists hold particles i; else they hold the values of this bound index
 
   const Program& prog_;
   const Evaluator& scalar_;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "block_evaluator.h"
+
 namespace sixmat::formula {
 
 namespace {
@@ -52,6 +54,7 @@ Value Evaluator::eval(int id, Frame& f) const {
     case Op::MaxOver:
     case Op::ArgMin:
     case Op::ArgMax: {
+      if (f.block) return f.block->reduce(id, f);
       const double lo = std::ceil(eval(n.a, f).x), hi = std::floor(eval(n.b, f).x);
       double& var = f.vars[static_cast<std::size_t>(n.d)];
       Value acc{};

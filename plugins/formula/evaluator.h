@@ -14,6 +14,8 @@ namespace sixmat::formula {
 
 /// What a formula reads. The arrays are 3 x count, column-major (own block,
 /// local indices); world_p is the whole world's positions (for the road).
+class BlockEvaluator;
+
 struct Frame {
   const double* p = nullptr;
   const double* v = nullptr;
@@ -28,6 +30,8 @@ struct Frame {
   std::uint64_t call_stamp = 1;      // uniform lets are valid for one call
   std::uint64_t particle_stamp = 2;  // lets of i for one particle
   std::uint64_t counter = 2;
+  /// Set in React and Remember: reductions run over their range as a block.
+  BlockEvaluator* block = nullptr;
 
   explicit Frame(const Program& prog)
       : vars(static_cast<std::size_t>(prog.var_count), 0.0),

@@ -134,6 +134,7 @@ void FormulaEntity::bind_step(const StepContext& ctx) {
   frame_.p0 = ctx.own.p0.data();
   frame_.world_p = ctx.world.p.data();
   frame_.terrain = ctx.terrain && ctx.terrain->count() > 0 ? ctx.terrain : nullptr;
+  frame_.block = &block_;
   frame_.new_call();
 }
 
