@@ -26,3 +26,9 @@ target_compile_definitions(resume_fuzz PRIVATE
   SIXMAT_BUILD_PLUGIN_DIR="${SIXMAT_BUILD_PLUGIN_DIR}"
   SIXMAT_RESUME_SEED_WORLDS="${CMAKE_CURRENT_SOURCE_DIR}/resume_seeds")
 sixmat_needs_product_plugins(resume_fuzz)
+
+# Formula files (docs/formulas.md): parse, compile, create and one React of
+# any bytes (seeds: worlds/entities/*.formula).
+add_executable(formula_fuzz formula_fuzz.cc)
+target_link_libraries(formula_fuzz PRIVATE sixmat_formula)
+target_link_options(formula_fuzz PRIVATE -fsanitize=fuzzer)
