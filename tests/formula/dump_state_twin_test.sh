@@ -8,13 +8,20 @@ sixmat=$1 src=$2
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 failures=0
+# The worlds without their [output] tables (no pictures or animations to
+# make: only the final states matter here), beside their entities.
+mkdir -p "$out/worlds"
+cp -r "$src/worlds/entities" "$out/worlds/"
+for w in inchworm_flat inchworm_rough_road roller_flat; do
+  for f in "$w" "formula_$w"; do sed '/^\[output\]/,$d' "$src/worlds/$f.toml" >"$out/worlds/$f.toml"; done
+done
 
 twin() {  # twin NAME STEPS CPP_WORLD FORMULA_WORLD [--set ...]
   local name=$1 steps=$2 cpp=$3 formula=$4
   shift 4
-  "$sixmat" run "$src/worlds/$cpp" --steps "$steps" --quiet --out "$out/$name-cpp" --dump-state "$out/$name-cpp.csv" "$@" \
+  "$sixmat" run "$out/worlds/$cpp" --steps "$steps" --quiet --out "$out/$name-cpp" --dump-state "$out/$name-cpp.csv" "$@" \
     || { echo "FAIL: $name: the C++ run exited $?"; failures=$((failures + 1)); return; }
-  "$sixmat" run "$src/worlds/$formula" --steps "$steps" --quiet --out "$out/$name-formula" \
+  "$sixmat" run "$out/worlds/$formula" --steps "$steps" --quiet --out "$out/$name-formula" \
     --dump-state "$out/$name-formula.csv" "$@" \
     || { echo "FAIL: $name: the formula run exited $?"; failures=$((failures + 1)); return; }
   if cmp -s "$out/$name-cpp.csv" "$out/$name-formula.csv"; then
