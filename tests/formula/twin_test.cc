@@ -77,6 +77,34 @@ TEST(FormulaTwins, InchwormKeysAsThePlugins) {
   EXPECT_NE(changed->state.p, plain->state.p);
 }
 
+// Placed, turned, replicated and jittered as a C++ entity: a crowd of four
+// formula Inchworms equals the crowd of four plugin Inchworms.
+TEST(FormulaTwins, ReplicatedJitteredCrowd) {
+  auto world = [](const std::string& plugin) {
+    const std::string text =
+        "[simulation]\nsteps = 300\n"
+        "[[entity]]\nname = \"crowd\"\n" + plugin +
+        "position = [5.0, 0.0, 10.0]\nyaw = 30.0\n"
+        "replicate = { count = [2, 1, 2], offset = [25.0, 0.0, 25.0] }\n"
+        "jitter = { position = 0.01, velocity = 0.02, seed = 7 }\n"
+        "[[terrain]]\nplugin = \"terrain\"\nshape = \"flat\"\nsize = [70, 70]\n";
+    PluginRegistry registry({std::filesystem::path(SIXMAT_BUILD_PLUGIN_DIR)});
+    return build_world(read_world_text(text, (std::filesystem::path(SIXMAT_SOURCE_DIR) / "worlds" / "crowd.toml").string(),
+                                       registry, LoadLimits{}, {}));
+  };
+  auto a = world("plugin = \"inchworm\"\n");
+  auto b = world("plugin = \"formula\"\nfile = \"entities/inchworm.formula\"\n");
+  ASSERT_EQ(a->layout.entities.size(), 4u);
+  ASSERT_EQ(b->layout.entities.size(), 4u);
+  EXPECT_EQ(a->bonds.entries(), b->bonds.entries());
+  expect_same_state(*a, *b, "at the start");
+  for (int s = 0; s < 300; ++s) {
+    step(*a);
+    step(*b);
+  }
+  expect_same_state(*a, *b, "after 300 steps");
+}
+
 // The observables the plugins report, under the same names and values.
 TEST(FormulaTwins, ObservablesAsThePlugins) {
   for (const char* pair : {"inchworm", "roller"}) {
