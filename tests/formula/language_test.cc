@@ -12,11 +12,10 @@
 namespace sixmat::formula {
 namespace {
 
-std::shared_ptr<Entity> entity(const std::string& text, const std::vector<std::pair<std::string, double>>& set = {}) {
-  EntityFactory f;
-  std::vector<std::string> errors;
-  EXPECT_TRUE(make_formula_factory("t.formula", text, f, errors)) << (errors.empty() ? "" : errors[0]);
-  if (!errors.empty()) return nullptr;
+using Numbers = std::vector<std::pair<std::string, double>>;
+
+// The factory's keys at their defaults, but for the numbers in `set`.
+ParamSet params_of(const EntityFactory& f, const Numbers& set) {
   ParamSet params;
   for (const EntityKey& k : f.keys) {
     ParamValue v;
@@ -28,8 +27,16 @@ std::shared_ptr<Entity> entity(const std::string& text, const std::vector<std::p
     }
     params.set(k.key, v);
   }
+  return params;
+}
+
+std::shared_ptr<Entity> entity(const std::string& text, const Numbers& set = {}) {
+  EntityFactory f;
+  std::vector<std::string> errors;
+  EXPECT_TRUE(make_formula_factory("t.formula", text, f, errors)) << (errors.empty() ? "" : errors[0]);
+  if (!errors.empty()) return nullptr;
   PluginError err;
-  auto e = f.create(params, err);
+  auto e = f.create(params_of(f, set), err);
   EXPECT_TRUE(e) << err.message;
   return e;
 }
@@ -178,16 +185,8 @@ TEST(FormulaLanguage, IndexBoundsFollowTheKeys) {
                                    "key n : integer = 4 in [1, 10]\ncount = 4\np0 = (i, 0, 0)\nd = 1\n"
                                    "R = p(n - 1) - p(i)\n",
                                    f, errors));
-  ParamSet params;
-  for (const EntityKey& k : f.keys) {
-    ParamValue v;
-    v.type = k.type;
-    v.number = k.key == "n" ? 9 : k.default_number;
-    v.text = k.default_string;
-    params.set(k.key, v);
-  }
   PluginError err;
-  EXPECT_FALSE(f.create(params, err));
+  EXPECT_FALSE(f.create(params_of(f, {{"n", 9}}), err));
   EXPECT_NE(err.message.find("t.formula:5:7: index outside the entity: it can be 8..8"), std::string::npos)
       << err.message;
 }
