@@ -784,6 +784,13 @@ class Compiler {
       return bad();
     }
     if (l.state == 0) {
+      // Lets through lets: bounded, as the tree they make is walked recursively.
+      if (let_depth_ >= kMaxLetDepth) {
+        diag_.error(at, "let '" + l.s->name + "' is defined through more than " + std::to_string(kMaxLetDepth) +
+                            " lets in a row");
+        return bad();
+      }
+      ++let_depth_;
       l.state = 1;
       Context own;
       own.what = "a let";
@@ -797,6 +804,7 @@ class Compiler {
       }
       l.slot = static_cast<int>(let_slots_++);
       l.state = 2;
+      --let_depth_;
     }
     if (l.info.type == Type::Bad) return bad();
     const unsigned extra = l.info.uses & ~ctx.allowed & ~kUsesVar;
@@ -1052,6 +1060,8 @@ class Compiler {
   std::map<std::string, Let> lets_;
   std::map<int, std::string> texts_;
   std::size_t let_slots_ = 0;
+  int let_depth_ = 0;
+  static constexpr int kMaxLetDepth = 24;
   int var_slots_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "parser.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -344,6 +345,15 @@ class Parser {
       aborted_ = true;
       throw Abandon{};
     }
+    // The tree's height, which a chain a + b + c + ... grows without nesting:
+    // bounded too, since compiling and evaluating walk it recursively.
+    int height = 1;
+    for (int kid : n.kids) height = std::max(height, 1 + heights_[static_cast<std::size_t>(kid)]);
+    if (height > limits_.max_height) {
+      fail(n.pos, "an expression more than " + std::to_string(limits_.max_height) +
+                      " operations deep (a chain that long: name parts of it with let)");
+    }
+    heights_.push_back(height);
     ast_.nodes.push_back(std::move(n));
     return static_cast<int>(ast_.nodes.size()) - 1;
   }
@@ -565,6 +575,7 @@ class Parser {
   Diagnostics& diag_;
   ParseLimits limits_;
   Ast ast_;
+  std::vector<int> heights_;  // per node
   int depth_ = 0;
   bool aborted_ = false;
 };

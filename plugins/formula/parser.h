@@ -15,6 +15,7 @@ struct ParseLimits {
   std::size_t max_bytes = 1 << 20;     // the whole file
   std::size_t max_nodes = 200000;      // expression nodes in all
   int max_depth = 64;                  // nesting of brackets, calls and operators
+  int max_height = 256;                // operations below any node (a long chain a + b + ...)
   std::size_t max_statements = 10000;  // statements in all
 };
 

@@ -140,6 +140,21 @@ TEST(FormulaRefusals, NestingTooDeep) {
   EXPECT_NE(errors[0].find("nesting deeper than 64 levels"), std::string::npos) << errors[0];
 }
 
+// A chain without brackets and lets through lets are bounded too: the
+// compiler and the evaluator walk them recursively.
+TEST(FormulaRefusals, LongChainsAndLetChains) {
+  std::string chain = "count = 1\np0 = (0, 0, 0)\nd = 1";
+  for (int k = 0; k < 20000; ++k) chain += " + 1";
+  const std::vector<std::string> long_chain = refusals(chain + "\n");
+  ASSERT_FALSE(long_chain.empty());
+  EXPECT_NE(long_chain[0].find("operations deep"), std::string::npos) << long_chain[0];
+  std::string lets = "count = 1\np0 = (0, 0, 0)\nlet a0 = 1\n";
+  for (int k = 1; k < 5000; ++k) lets += "let a" + std::to_string(k) + " = a" + std::to_string(k - 1) + " + 1\n";
+  const std::vector<std::string> let_chain = refusals(lets + "d = a4999\n");
+  ASSERT_FALSE(let_chain.empty());
+  EXPECT_NE(let_chain[0].find("lets in a row"), std::string::npos) << let_chain[0];
+}
+
 TEST(FormulaRefusals, TooLarge) {
   const std::vector<std::string> errors = refusals(std::string(kMaxFormulaBytes + 1, ' '));
   ASSERT_EQ(errors.size(), 1u);
