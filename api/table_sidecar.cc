@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <map>
 
-#include "sixmat/checkpoint_bytes.h"
+#include "checkpoint_bytes.h"
 
 namespace sixmat {
 

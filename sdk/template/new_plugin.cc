@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // The built-in plugins: a new one of the same name would hide them.
-constexpr const char* kTaken[] = {"inchworm", "roller", "terrain"};
+constexpr const char* kTaken[] = {"inchworm", "roller", "terrain", "formula"};
 
 // "my_worm" -> "MyWorm": the entity's class name.
 std::string class_name(const std::string& name) {
