@@ -43,10 +43,7 @@ std::uint64_t open_checked(const std::filesystem::path& file, std::uint64_t max_
   const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
   if (fd < 0) {
     const int err = errno;
-    // A missing file is said plainly; other reasons are named.
-    throw FileReadError(file.string() + ": cannot open " + what +
-                            (err == ENOENT ? std::string() : " (" + std::string(std::strerror(err)) + ")"),
-                        false, 0);
+    throw FileReadError(file.string() + ": cannot open " + what + " (" + std::strerror(err) + ")", false, 0);
   }
   fd_out.reset(fd);
   struct stat st {};

@@ -243,7 +243,15 @@ WorldDefinition read_world_file(const fs::path& file, PluginRegistry& registry,
       throw InputError({file.string() + ":1:1: the world file has " + std::to_string(e.size()) +
                         " bytes; the limit is " + std::to_string(limits.world_bytes)});
     }
-    throw InputError({e.what()});
+    // A relative path is read from the working folder, which is not always
+    // the one the user thinks of (a script, an IDE, a sweep's runner).
+    std::string where;
+    if (file.is_relative()) {
+      std::error_code ec;
+      const fs::path cwd = fs::current_path(ec);
+      if (!ec) where = ": the path is relative to the folder " + cwd.string();
+    }
+    throw InputError({e.what() + where});
   }
   return read_world_text(text, file.string(), registry, limits, overrides);
 }

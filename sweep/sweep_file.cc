@@ -1,6 +1,10 @@
 // Reading a sweep file: every unknown key, wrong type and bad value is an
 // error file:line:col, all of them reported at once (as for world files).
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -176,6 +180,7 @@ void read_sweep_table(Reader& in, const toml::table& t, const std::filesystem::p
     if (auto s = in.string(*n, "world")) {
       const std::filesystem::path p(*s);
       spec.world = p.is_absolute() ? p : folder / p;
+      spec.world_place = in.place(*n);
     }
   } else {
     in.error(in.place(t), "[sweep] needs 'world', the base world file");
@@ -338,7 +343,14 @@ SweepSpec read_sweep_file(const std::filesystem::path& file) {
   if (text.size() > kMaxFileBytes) {
     throw InputError({file.string() + ": more than " + std::to_string(kMaxFileBytes) + " bytes; not a sweep file"});
   }
-  return read_sweep_text(text, file.string(), file.parent_path());
+  SweepSpec spec = read_sweep_text(text, file.string(), file.parent_path());
+  // At the sweep file's key, rather than later in the first run's load.
+  if (::access(spec.world.c_str(), R_OK) != 0) {
+    const std::string why = std::strerror(errno);
+    throw InputError({spec.world_place + ": 'world': cannot open the world file " + spec.world.string() + " (" + why +
+                      ")"});
+  }
+  return spec;
 }
 
 std::vector<std::string> run_values(const SweepSpec& spec, long long run) {

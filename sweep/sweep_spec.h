@@ -35,6 +35,7 @@ struct ShareSpec {
 struct SweepSpec {
   std::string file;             // the sweep file as given, for messages
   std::filesystem::path world;  // the base world, resolved from the sweep file's folder
+  std::string world_place;      // file:line:col of the 'world' key
   bool zip = false;             // combine = "zip": run k takes value k of every [[vary]]
   Overrides set;                // [sweep] set: put into every run before the varied keys
   std::optional<long long> steps;   // [sweep] steps: simulation.steps of every run

@@ -6,6 +6,7 @@
 #include "entity_listing.h"
 #include "output_checks.h"
 #include "plural.h"
+#include "run_preflight.h"
 #include "sixmat/stability.h"
 #include "world_session.h"
 
@@ -94,6 +95,7 @@ int check_command(const std::vector<std::string>& argv) {
                 plural(sim.particles() - sim.moving(), "static particle").c_str(),
                 plural(static_cast<long long>(sim.figures().bonds), "bond").c_str());
     std::fputs(entity_lines(sim, args.flag("per-entity")).c_str(), stdout);
+    warn_without_terrain(sim, args.positionals()[0]);
     const StabilityPrediction pred = predict_stability(sim);
     const std::string verdict = stability_verdict(sim, pred);
     if (sim.auto_method()) {

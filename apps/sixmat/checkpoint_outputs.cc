@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 
 #include "sixmat/checkpoint_bytes.h"
@@ -12,6 +13,7 @@ namespace sixmat::cli {
 namespace {
 
 constexpr std::size_t kMaxName = 4096;
+constexpr std::size_t kMaxHint = 1024;
 constexpr std::uint64_t kMaxItems = std::uint64_t{1} << 32;
 
 void put_mark(ByteWriter& w, const std::optional<FileMark>& m) {
@@ -69,6 +71,19 @@ void check_mark(const std::optional<FileMark>& m, const std::string& world_name,
 
 }  // namespace
 
+std::string out_hint_of(const std::string& out) {
+  if (out.empty() || out.size() > kMaxHint) return "";
+  const std::filesystem::path p(out);
+  if (p.is_absolute()) return "";
+  for (const auto& part : p) {
+    if (part == "..") return "";
+  }
+  for (const char c : out) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return "";
+  }
+  return out;
+}
+
 std::string encode_outputs(const OutputState& s) {
   ByteWriter w;
   w.put(s.checkpoint_every);
@@ -100,6 +115,9 @@ std::string encode_outputs(const OutputState& s) {
     put_vec(w, c.left_at);
     w.put(c.touching);
   }
+  // Last, and only when there is one: a section without it is the format
+  // written before, and reads back the same.
+  if (!s.out_hint.empty()) w.put_string(s.out_hint);
   return std::move(w.bytes());
 }
 
@@ -147,6 +165,10 @@ OutputState decode_outputs(const std::string& bytes, const std::string& name) {
       c.left_step = r.get<std::int64_t>();
       c.left_at = get_vec(r);
       c.touching = r.get<std::int32_t>();
+    }
+    if (r.left() != 0) {
+      s.out_hint = r.get_string(kMaxHint);
+      if (out_hint_of(s.out_hint) != s.out_hint) r.fail("its output folder hint is not a relative folder name");
     }
     if (r.left() != 0) r.fail(std::to_string(r.left()) + " bytes left over");
   } catch (const CheckpointError& e) {

@@ -4,8 +4,10 @@
 // ends with the same trajectory, metrics, picture and animation as a run
 // that never stopped.
 //
-// No location is kept: the files are found by their names in the world file
+// No location is used: the files are found by their names in the world file
 // under the resumed run's --out, and must have the recorded length and hash.
+// The run's --out, when relative, is kept only as a hint for the message of a
+// resume that finds none of them beside the checkpoint.
 // Everything read back is checked against the world the checkpoint rebuilds
 // before it is used (a checkpoint is input: its checksum catches accidents,
 // not someone who rewrites it).
@@ -41,7 +43,14 @@ struct OutputState {
   std::optional<FileMark> metrics;
   std::optional<viz::RecorderState> recorder;
   std::vector<viz::EntityContact> contact;  // on the terrain or not, by entity
+  // The run's --out as given, when relative and within its folder (no '..');
+  // empty otherwise, and in checkpoints written before it was kept.
+  std::string out_hint;
 };
+
+/// The --out text a checkpoint may keep as a hint: bounded, relative, no
+/// '..' and no control characters; "" when `out` is none of these.
+std::string out_hint_of(const std::string& out);
 
 std::string encode_outputs(const OutputState& s);
 /// Throws CheckpointError naming `name` when the section does not parse or

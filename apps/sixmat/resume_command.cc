@@ -139,6 +139,8 @@ int resume_command(const std::vector<std::string>& argv) {
   plan.out_given = args.value("out").has_value();
   plan.out_dir = plan.out_given ? std::filesystem::path(*args.value("out"))
                                 : std::filesystem::absolute(name).parent_path();
+  // Without --out the files stay beside the checkpoint: no hint is needed.
+  if (plan.out_given) plan.out_hint = out_hint_of(plan.out_dir.string());
   if (auto d = args.value("dump-state")) plan.dump_file = *d;
   // Further checkpoints replace the one resumed.
   plan.checkpoint_file = args.value("checkpoint").value_or(name);

@@ -57,6 +57,7 @@ int run_command(const std::vector<std::string>& argv) {
   const auto steps_opt = args.integer("steps", 0, kMaxSteps);
   const auto threads_opt = args.integer("threads", 0, kMaxThreads);
   plan.out_dir = args.value("out").value_or(".");
+  plan.out_hint = out_hint_of(plan.out_dir.string());
   if (auto d = args.value("dump-state")) plan.dump_file = *d;  // the user's own path, as given
   if (auto c = args.value("checkpoint")) plan.checkpoint_file = *c;  // likewise
   plan.checkpoint_every = args.integer("checkpoint-every", 1, kMaxSteps).value_or(0);

@@ -15,6 +15,7 @@ namespace sixmat::cli {
 struct RunPlan {
   std::string file;                     // the world file's name, for messages and the summary
   std::filesystem::path out_dir = ".";  // --out
+  std::string out_hint;                 // kept in checkpoints (OutputState::out_hint)
   std::filesystem::path dump_file;      // --dump-state ("" = none)
   std::filesystem::path checkpoint_file;  // --checkpoint ("" = none)
   std::int64_t checkpoint_every = 0;      // --checkpoint-every (0: only when the run stops)

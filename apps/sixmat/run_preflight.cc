@@ -27,6 +27,28 @@ std::unique_ptr<RunLock> lock_checkpoint(const std::filesystem::path& file, cons
   }
 }
 
+// A resume without --out looks beside the checkpoint; when none of the files
+// it continues is there and the run wrote them elsewhere, say where.
+void refuse_elsewhere(const OutputFolder& folder, const OutputState& outputs, const std::string& checkpoint) {
+  if (outputs.out_hint.empty()) return;
+  bool any = false, found = false;
+  for (const auto* m : {&outputs.trajectory, &outputs.metrics}) {
+    if (!*m) continue;
+    any = true;
+    const int fd = folder.open_existing((*m)->name, false);
+    if (fd >= 0) {
+      found = true;
+      ::close(fd);
+    }
+  }
+  if (!any || found) return;
+  const std::string& hint = outputs.out_hint;
+  throw CheckpointError(folder.path().string() + " holds none of the files " + checkpoint +
+                        " continues: the run wrote them with --out " + hint +
+                        ", relative to the folder it ran in; resume from that folder with --out " + hint +
+                        ", or with --out naming an empty folder to start fresh files");
+}
+
 }  // namespace
 
 Preflight preflight(const Simulation& sim, const RunPlan& plan, const ResumePoint* resume) {
@@ -40,6 +62,7 @@ Preflight preflight(const Simulation& sim, const RunPlan& plan, const ResumePoin
                                               "the output folder " + pre.folder->path().string(), holder);
   if (!plan.checkpoint_file.empty()) pre.checkpoint_lock = lock_checkpoint(plan.checkpoint_file, holder);
   check_outputs_writable(*pre.folder, sim.outputs());
+  if (resume && !plan.out_given) refuse_elsewhere(*pre.folder, resume->outputs, plan.resumed_from);
   if (resume) pre.continuation = verify_files(*pre.folder, resume->outputs, plan.out_given, plan.resumed_from);
   return pre;
 }
@@ -49,6 +72,11 @@ void warn_about_threads(const Simulation& sim) {
   if (shortfall.empty()) return;
   std::fprintf(stderr, "sixmat: warning: %s, at most one per core (the results are the same bits)\n",
                shortfall.c_str());
+}
+
+void warn_without_terrain(const Simulation& sim, const std::string& file) {
+  if (!sim.terrains().empty() || sim.entities().empty()) return;
+  std::fprintf(stderr, "sixmat: warning: %s: no terrain: the entities fall freely\n", file.c_str());
 }
 
 }  // namespace sixmat::cli

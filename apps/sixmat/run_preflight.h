@@ -30,4 +30,8 @@ Preflight preflight(const Simulation& sim, const RunPlan& plan, const ResumePoin
 /// (the run goes on with the pool it has: the results are the same bits).
 void warn_about_threads(const Simulation& sim);
 
+/// Says so on stderr when the world has entities and no terrain: nothing
+/// holds them up, and a first run would otherwise look like a divergence.
+void warn_without_terrain(const Simulation& sim, const std::string& file);
+
 }  // namespace sixmat::cli

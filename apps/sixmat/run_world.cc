@@ -85,6 +85,7 @@ int run_world(Simulation& sim, const RunPlan& plan, const ResumePoint* resume) {
   std::unique_ptr<Checkpointer> checkpointer;
   std::unique_ptr<GrowingFile> trajectory_file, metrics_file;  // their hashes, for checkpoints
   warn_about_threads(sim);
+  warn_without_terrain(sim, file);
   if (!resume && sim.auto_method()) {
     // Measured on fresh copies of the world before the run (Simulation::choose_method),
     // over the world's [simulation] steps, not --steps: a run split in two
@@ -218,6 +219,7 @@ int run_world(Simulation& sim, const RunPlan& plan, const ResumePoint* resume) {
     if (recorder) state.recorder = recorder->state();
     if (metrics_file) state.metrics = metrics_file->mark(0);
     state.contact = contact.state();
+    state.out_hint = plan.out_hint;
     checkpointer->write(sim, std::move(state));
   };
   install_interrupt_handlers();

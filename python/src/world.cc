@@ -140,6 +140,31 @@ void PyWorld::require_idle(const std::string& what) const {
   if (stepping_) throw std::runtime_error(what + ": the world is being stepped on another thread");
 }
 
+namespace {
+
+// compute() clips a slice to the rows that exist, so slice(70, 90) over 9
+// rows would become the empty 9:9; a bound beyond the moving rows (after a
+// negative one counts from the end) is refused instead, naming the slice.
+void refuse_outside(const py::object& rows, int moving, const char* what) {
+  const auto bound = [&](const char* name) -> std::optional<long long> {
+    const py::object b = rows.attr(name);
+    if (b.is_none()) return std::nullopt;
+    return b.cast<long long>();
+  };
+  const std::optional<long long> start = bound("start"), stop = bound("stop");
+  const auto inside = [&](std::optional<long long> b) {
+    if (!b) return true;
+    const long long at = *b < 0 ? *b + moving : *b;
+    return at >= 0 && at <= moving;
+  };
+  if (inside(start) && inside(stop)) return;
+  const auto text = [](std::optional<long long> b) { return b ? std::to_string(*b) : std::string(); };
+  value_error(std::string(what) + ": the slice " + text(start) + ":" + text(stop) +
+              " is outside the world's moving rows 0:" + std::to_string(moving));
+}
+
+}  // namespace
+
 void PyWorld::set_rows(const py::object& rows, const py::object& values, bool positions) {
   Simulation& s = sim();
   const char* what = positions ? "set_positions(rows, p)" : "set_velocities(rows, v)";
@@ -152,6 +177,7 @@ void PyWorld::set_rows(const py::object& rows, const py::object& values, bool po
       throw py::error_already_set();
     }
     if (step != 1) value_error(std::string(what) + ": rows must be a slice with step 1");
+    refuse_outside(rows, s.moving(), what);
     if (length != a.shape(0)) {
       value_error(std::string(what) + ": " + std::to_string(a.shape(0)) + " rows of values for a slice of " +
                   std::to_string(length) + " rows");

@@ -38,6 +38,21 @@ def test_a_single_row(w):
     assert list(w.v[3]) == [0.5, 0.0, 0.0]
 
 
+def test_a_slice_outside_the_world_is_refused_not_clipped(w):
+    n = w.moving
+    before = w.p.copy()
+    with pytest.raises(ValueError, match=rf"the slice {n + 61}:{n + 81} is outside the world's moving rows 0:{n}"):
+        w.set_positions(slice(n + 61, n + 81), np.zeros((20, 3)))
+    with pytest.raises(ValueError, match=rf"the slice {n - 9}:{n + 11} is outside"):
+        w.set_velocities(slice(n - 9, n + 11), np.zeros((20, 3)))
+    with pytest.raises(ValueError, match=rf"the slice {-n - 1}: is outside"):
+        w.set_positions(slice(-n - 1, None), np.zeros((n + 1, 3)))
+    assert np.array_equal(w.p, before)
+    # From the end of the moving rows, within them (w.p also holds the terrain's).
+    w.set_positions(slice(-3, None), before[n - 3:n] + 1.0)
+    assert np.array_equal(w.p[n - 3:n], before[n - 3:n] + 1.0)
+
+
 def test_checked_shape_rows_and_values(w):
     e = w.entity("roller")
     with pytest.raises(ValueError, match=r"expected shape \(k, 3\), got \(4, 2\)"):

@@ -80,6 +80,37 @@ TEST(CheckpointBytes, NoOutputsAtAllIsAcceptedAsFresh) {
   EXPECT_FALSE(s.trajectory || s.metrics || s.recorder);
 }
 
+// The run's --out is kept as a hint only when it is a relative folder name
+// within the run's folder; a section written before the hint reads back with none.
+TEST(CheckpointBytes, OutputFolderHintReadsBackAndTheOldFormatStillReads) {
+  OutputState s = recorded(1, 1);
+  const std::string before = encode_outputs(s);  // no hint: the format as it was
+  s.out_hint = "runs/o";
+  const std::string with = encode_outputs(s);
+  EXPECT_EQ(decode_outputs(with, "x").out_hint, "runs/o");
+  ASSERT_GT(with.size(), before.size());
+  EXPECT_EQ(with.compare(0, before.size(), before), 0);  // appended, nothing else moved
+  const OutputState old = decode_outputs(before, "x");
+  EXPECT_EQ(old.out_hint, "");
+  ASSERT_TRUE(old.trajectory);
+  EXPECT_EQ(old.trajectory->name, "t.xyz");
+
+  EXPECT_EQ(out_hint_of("o"), "o");
+  EXPECT_EQ(out_hint_of("./a/b"), "./a/b");
+  EXPECT_EQ(out_hint_of(""), "");
+  EXPECT_EQ(out_hint_of("/tmp/o"), "");
+  EXPECT_EQ(out_hint_of("../o"), "");
+  EXPECT_EQ(out_hint_of("a/../../o"), "");
+  EXPECT_EQ(out_hint_of("a\nb"), "");
+  EXPECT_EQ(out_hint_of(std::string(2000, 'a')), "");
+  // Read back as untrusted: a hint the writer would never keep is refused.
+  for (const std::string& bad : std::vector<std::string>{"/etc", "../up", std::string(2000, 'a'), "x\033[2J"}) {
+    OutputState hostile = recorded(1, 1);
+    hostile.out_hint = bad;
+    EXPECT_THROW(decode_outputs(encode_outputs(hostile), "x"), CheckpointError) << bad;
+  }
+}
+
 TEST(CheckpointBytes, MethodSectionReadsBack) {
   Checkpoint ck;
   ck.world_text = "x";

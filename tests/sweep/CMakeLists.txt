@@ -76,6 +76,9 @@ sixmat_expect_test(sweep.bad_plot_column CODE 2
   RUN sweep ${SIXMAT_SWEEP_DATA}/bad_column.toml --out ${SIXMAT_SWEEP_OUT}/bad)
 sixmat_expect_test(sweep.missing_file CODE 2 CONTAINS "no_such.toml: cannot open the sweep file"
   RUN sweep ${SIXMAT_SWEEP_OUT}/no_such.toml)
+sixmat_expect_test(sweep.bad_world_path CODE 2
+  CONTAINS "sixmat: error: ${SIXMAT_SWEEP_DATA}/bad_world_path.toml:3:9: 'world': cannot open the world file ${SIXMAT_SWEEP_DATA}/no_such_world.toml (No such file or directory)"
+  RUN sweep ${SIXMAT_SWEEP_DATA}/bad_world_path.toml --out ${SIXMAT_SWEEP_OUT}/bad_world)
 sixmat_expect_test(sweep.bad_set CODE 2 CONTAINS "--set expects KEY=VALUE"
   RUN sweep ${SIXMAT_SWEEP_DATA}/ends.toml --set oops)
 sixmat_expect_test(sweep.list CONTAINS "sixmat run ${SIXMAT_SWEEP_DATA}/roller.toml --set simulation.time_step=0.029 --set entity.roller.position.0=38.75"
