@@ -11,6 +11,7 @@
 #include "annotations.h"
 #include "canvas.h"
 #include "palette.h"
+#include "point_labels.h"
 
 namespace sixmat::viz {
 
@@ -278,6 +279,19 @@ void write_line_plot(const LinePlot& plot, const std::filesystem::path& file, in
     const Series& ser = plot.series[s];
     return series_colour(ser.colour >= 0 ? ser.colour : static_cast<int>(s));
   };
+  // The points' labels, placed all at once so that none covers another.
+  const double label_size = 0.72 * fs;
+  std::vector<PointLabel> wanted;
+  for (const Series& ser : plot.series) {
+    const std::size_t n = std::min({ser.x.size(), ser.y.size(), ser.labels.size()});
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = xa.unit(ser.x[k]), y = ya.unit(ser.y[k]);
+      if (ser.labels[k].empty() || !std::isfinite(x) || !std::isfinite(y)) continue;
+      wanted.push_back({px(x), py(y), canvas.text_width(ser.labels[k], label_size), label_size});
+    }
+  }
+  const std::vector<LabelBox> label_boxes = place_point_labels(wanted, 0.45 * fs, dot);
+  std::size_t next_label = 0;
   cairo_save(cr);
   cairo_rectangle(cr, left, top, right - left, bottom - top);
   cairo_clip(cr);
@@ -321,8 +335,9 @@ void write_line_plot(const LinePlot& plot, const std::filesystem::path& file, in
       for (std::size_t k = 0; k < n && k < ser.labels.size(); ++k) {
         double x, y;
         if (ser.labels[k].empty() || !point(k, x, y)) continue;
-        canvas.text(ser.labels[k], px(x) + 0.45 * fs, py(y) - 0.35 * fs, 0.72 * fs,
-                    mix(colour_of(s), kInk, 0.35), Align::Start, Align::End);
+        const LabelBox& b = label_boxes[next_label++];
+        canvas.text(ser.labels[k], b.x, b.y + b.h, label_size, mix(colour_of(s), kInk, 0.35), Align::Start,
+                    Align::End);
       }
       canvas.set_colour(colour_of(s));
     }

@@ -10,6 +10,7 @@
 
 #include "sixmat/accuracy.h"
 #include "bench.h"
+#include "bench_charts.h"
 #include "text_fields.h"
 #include "plot.h"
 #include "world_session.h"
@@ -62,7 +63,7 @@ void write_chart(const std::vector<Row>& rows, double uncertainty, bool behaviou
   viz::LinePlot plot;
   plot.title = title;
   plot.x_label = "cost: CPU time per T-step (microseconds, one thread); each point labelled by its step h";
-  plot.y_label = behaviour ? "behaviour error (relative, centroid displacement)" : "max particle deviation";
+  plot.y_label = accuracy_y_label(behaviour);
   plot.log_x = plot.log_y = true;
   plot.highlight_name = "Pareto front";
   for (int f = 0; f < 4; ++f) {

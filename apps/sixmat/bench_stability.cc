@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "bench.h"
+#include "bench_charts.h"
 #include "text_fields.h"
 #include "plot.h"
 #include "sixmat/stability.h"
@@ -166,8 +167,7 @@ int bench_stability(const std::vector<std::string>& argv) {
       plot.title = over_t ? fmt("Stability of the paper scheme over its model step t: %s", world_name.c_str())
                           : fmt("Stability over the integration step h, T = %g fixed: %s", T, world_name.c_str());
       plot.x_label = over_t ? "model time step t" : "integration step h / T";
-      plot.y_label = fmt("largest bond stretch in %lld T-steps (stopped beyond %g)", static_cast<long long>(steps),
-                         stretch_limit);
+      plot.y_label = stability_y_label(steps, stretch_limit);
       plot.log_x = plot.log_y = true;
       plot.highlight_name = "largest stable step found";
       std::vector<Method> methods = over_t ? std::vector<Method>{Method::Paper}
@@ -190,7 +190,7 @@ int bench_stability(const std::vector<std::string>& argv) {
         for (const StabilityTrial* t : ts) {
           if (t->stable && t->value > best) best = t->value, best_i = s.x.size();
           s.x.push_back(t->value);
-          s.y.push_back(std::min(t->max_stretch, 1e4));
+          s.y.push_back(plotted_stretch(t->max_stretch, stretch_limit));
         }
         if (best > 0) s.highlighted.push_back(best_i);
         // The prediction as a line, in the series' colour.

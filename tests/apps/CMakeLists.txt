@@ -14,6 +14,11 @@ set(SIXMAT_BIN $<TARGET_FILE:sixmat>)
 
 add_executable(check_state_csv check_state_csv.cc)
 
+# What the bench charts say on their axes (apps/sixmat/bench_charts.cc,
+# compiled in: the program's sources are not a library).
+sixmat_add_test(app_bench_charts_test SOURCES bench_charts_test.cc ${PROJECT_SOURCE_DIR}/apps/sixmat/bench_charts.cc)
+target_include_directories(app_bench_charts_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/sixmat)
+
 # sixmat_app_test(<name> [CODE n] [CONTAINS text...] [MATCH regex...] [LACKS text...]
 #                 RUN <sixmat arguments...>)
 function(sixmat_app_test name)
@@ -235,6 +240,20 @@ sixmat_app_test(missing_file.check CODE 2
 sixmat_app_test(missing_file.run CODE 2
   CONTAINS "sixmat: error: ${SIXMAT_APP_OUT}/no_such_world.toml: cannot open the world file"
   RUN run ${SIXMAT_APP_OUT}/no_such_world.toml --quiet)
+# The system's reason, and for a relative path the folder it was resolved from.
+sixmat_app_test(missing_file.reason CODE 2
+  CONTAINS "${SIXMAT_APP_OUT}/no_such_world.toml: cannot open the world file (No such file or directory)"
+  RUN check ${SIXMAT_APP_OUT}/no_such_world.toml)
+sixmat_app_test(missing_file.relative CODE 2
+  CONTAINS "no_such_world.toml: cannot open the world file (No such file or directory): the path is relative to the folder ${CMAKE_CURRENT_BINARY_DIR}"
+  RUN check no_such_world.toml)
+
+# --- entities and no terrain: a warning, the run goes on ----------------------
+sixmat_app_test(no_terrain.check CONTAINS "sixmat: warning: ${SIXMAT_DATA}/good_methods_rk4_step.toml: no terrain: the entities fall freely"
+  RUN check ${SIXMAT_DATA}/good_methods_rk4_step.toml)
+sixmat_app_test(no_terrain.run CONTAINS "no terrain: the entities fall freely"
+  RUN run ${SIXMAT_DATA}/good_methods_rk4_step.toml --steps 2 --quiet --out ${SIXMAT_APP_OUT}/no_terrain)
+sixmat_app_test(no_terrain.not_with_terrain LACKS "no terrain" RUN check ${SIXMAT_GOOD_WORLD})
 
 # --- SIGINT: whole frames, outputs flushed, exit 130 ---------------------------
 add_test(NAME app.interrupt.whole_frames
@@ -336,6 +355,12 @@ add_test(NAME app.checkpoint.refusals
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_refusals_test.sh ${SIXMAT_BIN} ${SIXMAT_DATA}
           ${SIXMAT_REL_OUT}/checkpoint_refusals ${SIXMAT_FAULTY_DIR} $<TARGET_FILE_DIR:sixmat_test_faulty_v2>)
 set_tests_properties(app.checkpoint.refusals PROPERTIES TIMEOUT 60
+  ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+# A resume that finds nothing beside its checkpoint names the run's --out.
+add_test(NAME app.checkpoint.out_hint
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_out_hint_test.sh ${SIXMAT_BIN} ${SIXMAT_DATA}/good_trajectory.toml
+          ${SIXMAT_REL_OUT}/checkpoint_out_hint)
+set_tests_properties(app.checkpoint.out_hint PROPERTIES TIMEOUT 60
   ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
 sixmat_app_test(help.resume CONTAINS "usage: sixmat resume" RUN resume --help)
 sixmat_app_test(usage.checkpoint_every_alone CODE 2 CONTAINS "--checkpoint-every needs --checkpoint FILE"

@@ -1,4 +1,5 @@
 // Metrics CSV, plots, animation frames and the run recorder.
+#include <cmath>
 #include <fstream>
 
 #include "simulation_of.h"
@@ -6,6 +7,7 @@
 #include "metrics_plots.h"
 #include "metrics_writer.h"
 #include "plot.h"
+#include "point_labels.h"
 #include "run_outputs.h"
 #include "viz_test_util.h"
 
@@ -67,6 +69,24 @@ TEST(Plots, LogTicksArePowersOfTenAndFillShortRanges) {
   EXPECT_EQ(log_ticks(1, 50), (std::vector<double>{1, 2, 5, 10, 20, 50}));
   EXPECT_TRUE(log_ticks(0, 10).empty());
   EXPECT_LE(log_ticks(1e-12, 1e12).size(), 13u);
+}
+
+// Two methods' points at one place (paper T/16 and rk4 T/4 on the Roller's
+// chart) keep both labels readable; every label stays beside its point.
+TEST(Plots, PointLabelsDoNotCoverOneAnother) {
+  std::vector<PointLabel> labels = {{300, 200, 30, 10}, {300, 200, 24, 10}, {301, 201, 24, 10},
+                                    {340, 190, 24, 10}, {100, 400, 24, 10}};
+  const std::vector<LabelBox> boxes = place_point_labels(labels, 6, 3);
+  ASSERT_EQ(boxes.size(), labels.size());
+  for (std::size_t a = 0; a < boxes.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) EXPECT_FALSE(overlaps(boxes[a], boxes[b])) << a << " over " << b;
+    const double cx = boxes[a].x + boxes[a].w / 2, cy = boxes[a].y + boxes[a].h / 2;
+    EXPECT_LT(std::hypot(cx - labels[a].x, cy - labels[a].y), 60.0) << a;
+  }
+  // A lone label goes where it always went: upper right of its point.
+  const LabelBox lone = place_point_labels({{100, 100, 20, 8}}, 6, 3)[0];
+  EXPECT_EQ(lone.x, 106);
+  EXPECT_EQ(lone.y, 86);
 }
 
 TEST(Plots, LogLogPlotSkipsNonPositiveValuesAndRingsHighlightedPoints) {
