@@ -49,8 +49,11 @@ set_target_properties(sixmat_python PROPERTIES
   BUILD_RPATH "$ORIGIN/${SIXMAT_PYTHON_BUILD_TO_LIB}"
   INSTALL_RPATH "$ORIGIN/${SIXMAT_PYTHON_TO_LIB}")
 
-# The package's Python files, copied next to the core at build time.
-file(GLOB SIXMAT_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sixmat/*.py)
+# The package's Python files, copied next to the core at build time, with
+# the core's type stubs (_core.pyi) and the py.typed marker (PEP 561) that
+# tells type checkers to read them.
+file(GLOB SIXMAT_PYTHON_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sixmat/*.py
+  ${CMAKE_CURRENT_SOURCE_DIR}/sixmat/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/sixmat/py.typed)
 set(SIXMAT_PYTHON_COPIES)
 foreach(f ${SIXMAT_PYTHON_FILES})
   get_filename_component(name ${f} NAME)
@@ -64,6 +67,11 @@ add_dependencies(sixmat_python sixmat_python_files)
 # Worlds name plugins: build them with the module.
 sixmat_needs_product_plugins(sixmat_python)
 
+# `sixmat --python-path` names the folder of this module beside the program.
+if(TARGET sixmat)
+  target_compile_definitions(sixmat PRIVATE SIXMAT_PYTHON_INSTALL_DIR="${SIXMAT_PYTHON_INSTALL_DIR}"
+    SIXMAT_PYTHON_BUILD_DIR="${SIXMAT_PYTHON_BUILD_DIR}")
+endif()
 install(TARGETS sixmat_python LIBRARY DESTINATION ${SIXMAT_PYTHON_INSTALL_DIR}/sixmat)
 install(FILES ${SIXMAT_PYTHON_FILES} DESTINATION ${SIXMAT_PYTHON_INSTALL_DIR}/sixmat)
 message(STATUS "sixmat Python module: ${Python3_EXECUTABLE} (${Python3_VERSION}), "

@@ -7,6 +7,7 @@
 
 #include "bench.h"
 #include "cli.h"
+#include "python_path.h"
 
 namespace {
 
@@ -27,7 +28,8 @@ const char* kUsage =
     "  new-plugin NAME     write a new entity plugin's folder, ready to build and test\n"
     "\n"
     "`sixmat <command> -h` (or --help) describes each command's options;\n"
-    "`sixmat --version` prints the version.\n";
+    "`sixmat --version` prints the version; `sixmat --python-path` the folder to put\n"
+    "on PYTHONPATH for the sixmat Python module (docs/python.md).\n";
 
 }  // namespace
 
@@ -42,6 +44,7 @@ int main(int argc, char** argv) {
     std::printf("sixmat %s\n", SIXMAT_VERSION);
     return kOk;
   }
+  if (args[0] == "--python-path") return python_path_command();
   const std::string command = args[0];
   args.erase(args.begin());
   try {

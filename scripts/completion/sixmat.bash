@@ -36,7 +36,7 @@ _sixmat() {
   COMPREPLY=()
   if [ "$COMP_CWORD" -le 1 ]; then
     if [[ $cur == -* ]]; then
-      mapfile -t COMPREPLY < <(compgen -W "--help --version" -- "$cur")
+      mapfile -t COMPREPLY < <(compgen -W "--help --version --python-path" -- "$cur")
     else
       mapfile -t COMPREPLY < <(compgen -W "$_sixmat_commands" -- "$cur")
     fi
