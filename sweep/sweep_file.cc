@@ -232,9 +232,10 @@ void read_record(Reader& in, const toml::table& t, SweepSpec& spec) {
 void read_plot(Reader& in, const toml::table& t, SweepSpec& spec) {
   PlotSpec p;
   p.place = in.place(t);
-  in.reject_unknown(t, {"x", "y", "series", "file", "title"}, "[[plot]]");
+  in.reject_unknown(t, {"x", "y", "series", "file", "title", "x_label", "y_label"}, "[[plot]]");
   for (auto [key, field] : {std::pair{"x", &p.x}, std::pair{"y", &p.y}, std::pair{"series", &p.series},
-                            std::pair{"file", &p.file}, std::pair{"title", &p.title}}) {
+                            std::pair{"file", &p.file}, std::pair{"title", &p.title},
+                            std::pair{"x_label", &p.x_label}, std::pair{"y_label", &p.y_label}}) {
     if (auto n = t.get(key)) {
       if (auto s = in.string(*n, key)) *field = *s;
     }

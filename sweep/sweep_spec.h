@@ -24,6 +24,7 @@ struct Vary {
 /// One [[plot]]: column y against column x, one series per value of `series`.
 struct PlotSpec {
   std::string x, y, series, file, title, place;
+  std::string x_label, y_label;  // the axes' words, with their units ("" = the column's name)
 };
 
 /// One [[share]]: how many runs have `column` above and/or below a bound.

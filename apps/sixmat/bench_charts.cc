@@ -13,7 +13,7 @@ std::string accuracy_y_label(bool behaviour) {
 std::string stability_y_label(std::int64_t steps, double stretch_limit) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "largest bond stretch |length - rest| in %lld T-steps (length units; trials stop beyond %g)",
+                "largest bond stretch in %lld T-steps (length units; stops beyond %g)",
                 static_cast<long long>(steps), stretch_limit);
   return buf;
 }

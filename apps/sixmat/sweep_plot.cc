@@ -26,8 +26,8 @@ void write_sweep_plot(const sweep::PlotSpec& p, const sweep::Table& table, const
   if (order.empty()) throw std::runtime_error(file.string() + ": no run has both '" + p.x + "' and '" + p.y + "'");
   viz::LinePlot plot;
   plot.title = p.title.empty() ? p.y + " against " + p.x : p.title;
-  plot.x_label = p.x;
-  plot.y_label = p.y;
+  plot.x_label = p.x_label.empty() ? p.x : p.x_label;
+  plot.y_label = p.y_label.empty() ? p.y : p.y_label;
   for (const std::string& s : order) {
     auto& xy = points[s];
     std::stable_sort(xy.begin(), xy.end(), [](const auto& a, const auto& b) { return a.first < b.first; });

@@ -13,7 +13,7 @@ TEST(BenchCharts, YAxesNameTheirUnit) {
   const std::string s = stability_y_label(400, 3);
   EXPECT_NE(s.find("length units"), std::string::npos) << s;
   EXPECT_NE(s.find("in 400 T-steps"), std::string::npos) << s;
-  EXPECT_NE(s.find("stop beyond 3"), std::string::npos) << s;
+  EXPECT_NE(s.find("stops beyond 3"), std::string::npos) << s;
 }
 
 TEST(BenchCharts, ATrialStoppedBeyondTheLimitIsDrawnAtTheLimit) {

@@ -24,4 +24,19 @@ if(TARGET sixmat)
   # Only the build tree's plugins: nothing from the environment.
   set_tests_properties(docs.readme_commands PROPERTIES
     TIMEOUT 600 LABELS docs ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+  # What docs/command_line.md says a diverged run prints, and what it prints.
+  add_test(NAME docs.diverged_run_summary
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/diverged_summary_test.sh $<TARGET_FILE:sixmat> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/diverged)
+  # The tables of docs/images that a second or two makes again equal a fresh
+  # run, and scripts/docs_figures.sh names every file there (not under a
+  # sanitizer: its runs would take minutes there, and the bits are the same).
+  if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    add_test(NAME docs.figures_are_current
+      COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/docs_figures.sh --check ${CMAKE_CURRENT_BINARY_DIR}/figures)
+    set_tests_properties(docs.figures_are_current PROPERTIES ENVIRONMENT "SIXMAT_BIN=$<TARGET_FILE:sixmat>"
+      TIMEOUT 120 LABELS docs ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
+  endif()
+  set_tests_properties(docs.diverged_run_summary PROPERTIES
+    TIMEOUT 60 LABELS docs ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
 endif()
