@@ -64,7 +64,7 @@ table = "t.csv"
 x = "simulation.time_step"
 y = "a.speed"
 file = "p.png"
-y_label = "speed (length units per time unit)"
+y_label = "speed, length units per time unit"
 
 [[share]]
 name = "fast"
@@ -87,7 +87,7 @@ above = 0.5
   EXPECT_EQ(s.table, "t.csv");
   ASSERT_EQ(s.plots.size(), 1u);
   EXPECT_EQ(s.plots[0].y, "a.speed");
-  EXPECT_EQ(s.plots[0].y_label, "speed (length units per time unit)");
+  EXPECT_EQ(s.plots[0].y_label, "speed, length units per time unit");
   EXPECT_EQ(s.plots[0].x_label, "");
   ASSERT_EQ(s.shares.size(), 1u);
   EXPECT_EQ(*s.shares[0].above, 0.5);
