@@ -82,7 +82,7 @@ run_inchworm_rough_road() {
 run_roller_flat() { run_world "$1" roller_flat roller_flat.png; }
 run_roller_rough_road() { run_world "$1" roller_rough_road roller_rough_road.png; }
 run_menagerie() { run_world "$1" menagerie menagerie.png; }
-render_fig2_right_top() {  # docs/pictures.md section 4
+render_fig2_right_top() {  # docs/pictures.md, Figure 2 right
   "$sixmat" render "$root/worlds/roller_right_edge.toml" --steps 430 --view top --out "$1/fig2_right_top.png"
 }
 stability_inchworm_flat() { "$sixmat" bench stability "$root/worlds/inchworm_flat.toml" --out "$1" >/dev/null; }
