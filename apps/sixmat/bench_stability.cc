@@ -166,7 +166,7 @@ int bench_stability(const std::vector<std::string>& argv) {
       const bool over_t = sweep[0] == 't';
       plot.title = over_t ? fmt("Stability of the paper scheme over its model step t: %s", world_name.c_str())
                           : fmt("Stability over the integration step h, T = %g fixed: %s", T, world_name.c_str());
-      plot.x_label = over_t ? "model time step t" : "integration step h / T";
+      plot.x_label = over_t ? "model time step t (time units)" : "integration step h / T (a ratio)";
       plot.y_label = stability_y_label(steps, stretch_limit);
       plot.log_x = plot.log_y = true;
       plot.highlight_name = "largest stable step found";
