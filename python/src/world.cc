@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -149,7 +150,11 @@ void refuse_outside(const py::object& rows, int moving, const char* what) {
   const auto bound = [&](const char* name) -> std::optional<long long> {
     const py::object b = rows.attr(name);
     if (b.is_none()) return std::nullopt;
-    return b.cast<long long>();
+    try {
+      return b.cast<long long>();
+    } catch (const py::cast_error&) {  // beyond 64 bits: as far out as a bound can be
+      return b < py::int_(0) ? std::numeric_limits<long long>::min() : std::numeric_limits<long long>::max();
+    }
   };
   const std::optional<long long> start = bound("start"), stop = bound("stop");
   const auto inside = [&](std::optional<long long> b) {

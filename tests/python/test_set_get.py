@@ -47,6 +47,8 @@ def test_a_slice_outside_the_world_is_refused_not_clipped(w):
         w.set_velocities(slice(n - 9, n + 11), np.zeros((20, 3)))
     with pytest.raises(ValueError, match=rf"the slice {-n - 1}: is outside"):
         w.set_positions(slice(-n - 1, None), np.zeros((n + 1, 3)))
+    with pytest.raises(ValueError, match="is outside the world's moving rows"):
+        w.set_positions(slice(0, 2**70), np.zeros((n, 3)))
     assert np.array_equal(w.p, before)
     # From the end of the moving rows, within them (w.p also holds the terrain's).
     w.set_positions(slice(-3, None), before[n - 3:n] + 1.0)
