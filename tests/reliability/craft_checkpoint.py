@@ -15,6 +15,8 @@ EDITs (applied in order):
   step=N                 the step the state is at
   method=ID:SUBSTEPS     the method the run stepped with
   world-replace=OLD|NEW  replaces text in the world file it holds
+  out-hint=TEXT          the run's --out it keeps as a hint (kept last in the
+                         outputs, and only when there is one)
 """
 import struct
 import sys
@@ -87,6 +89,8 @@ def read_outputs(body):
         o["recorder"] = rec
     # Terrain contact by entity: flags, left_step, left_at, touching.
     o["contact"] = [r.take(1 + 8 + 24 + 4) for _ in range(r.get("Q"))]
+    # The run's --out, when it was kept (older checkpoints end before it).
+    o["out_hint"] = r.string() if r.left() else None
     if r.left():
         raise SystemExit("craft_checkpoint: %d bytes after the outputs" % r.left())
     return o
@@ -104,6 +108,8 @@ def write_outputs(o):
         out += put("q", rec["frame_every"]) + put("B", rec["camera_set"]) + put("d", rec["camera_scale"])
         out += rec["camera_centre"]
     out += put("Q", len(o["contact"])) + b"".join(o["contact"])
+    if o["out_hint"] is not None:
+        out += put_string(o["out_hint"])
     return out
 
 
@@ -141,6 +147,8 @@ def main():
             body = bytearray(bodies[5])
             body[0:8] = put("I", ident) + put("i", substeps)
             bodies[5] = bytes(body)
+        elif key == "out-hint":
+            outputs["out_hint"] = value.encode()
         elif key == "world-replace":
             old, _, new = value.partition("|")
             text = Reader(bodies[2]).string()

@@ -19,6 +19,13 @@ $craft "$out/good.ckpt" "$out/dotdot.ckpt" \
   "world-replace=trajectory = \"calm.xyz\"|trajectory = \"../outside/precious.txt\""
 expect dotdot_name 2 "leaves the output folder" -- "$sixmat" resume "$out/dotdot.ckpt" --plugin-path "$faulty" --quiet
 
+# The --out it keeps as a hint is a message only, and checked as input: an
+# absolute folder or one through '..' is refused.
+for hint in absolute:/etc dotdot:../outside; do
+  $craft "$out/good.ckpt" "$out/hint.ckpt" "out-hint=${hint#*:}"
+  expect "hint_${hint%%:*}" 2 "its output folder hint is not a relative folder name" -- \
+    "$sixmat" resume "$out/hint.ckpt" --plugin-path "$faulty" --quiet
+done
 [ "$(cat "$out/outside/precious.txt")" = precious ] || fail "the file outside was changed"
 [ "$(ls "$out/outside")" = precious.txt ] || fail "files were written outside: $(ls "$out/outside")"
 # The good checkpoint still resumes, into the run's own folder.
