@@ -1,6 +1,10 @@
 // Reading a sweep file: every unknown key, wrong type and bad value is an
 // error file:line:col, all of them reported at once (as for world files).
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -182,6 +186,7 @@ void read_sweep_table(Reader& in, const toml::table& t, const std::filesystem::p
     if (auto s = in.string(*n, "world")) {
       const std::filesystem::path p(*s);
       spec.world = p.is_absolute() ? p : folder / p;
+      spec.world_place = in.place(*n);
     }
   } else {
     in.error(in.place(t), "[sweep] needs 'world', the base world file");
@@ -243,9 +248,10 @@ void read_record(Reader& in, const toml::table& t, SweepSpec& spec) {
 void read_plot(Reader& in, const toml::table& t, SweepSpec& spec) {
   PlotSpec p;
   p.place = in.place(t);
-  in.reject_unknown(t, {"x", "y", "series", "file", "title"}, "[[plot]]");
+  in.reject_unknown(t, {"x", "y", "series", "file", "title", "x_label", "y_label"}, "[[plot]]");
   for (auto [key, field] : {std::pair{"x", &p.x}, std::pair{"y", &p.y}, std::pair{"series", &p.series},
-                            std::pair{"file", &p.file}, std::pair{"title", &p.title}}) {
+                            std::pair{"file", &p.file}, std::pair{"title", &p.title},
+                            std::pair{"x_label", &p.x_label}, std::pair{"y_label", &p.y_label}}) {
     if (auto n = t.get(key)) {
       if (auto s = in.string(*n, key)) *field = *s;
     }
@@ -369,7 +375,14 @@ SweepSpec read_sweep_file(const std::filesystem::path& file) {
     }
     throw InputError({e.what()});
   }
-  return read_sweep_text(text, file.string(), file.parent_path());
+  SweepSpec spec = read_sweep_text(text, file.string(), file.parent_path());
+  // At the sweep file's key, rather than later in the first run's load.
+  if (::access(spec.world.c_str(), R_OK) != 0) {
+    const std::string why = std::strerror(errno);
+    throw InputError({spec.world_place + ": 'world': cannot open the world file " + spec.world.string() + " (" + why +
+                      ")"});
+  }
+  return spec;
 }
 
 std::vector<std::string> run_values(const SweepSpec& spec, long long run) {

@@ -6,6 +6,7 @@
 #include "entity_listing.h"
 #include "output_checks.h"
 #include "plural.h"
+#include "run_preflight.h"
 #include "sixmat/stability.h"
 #include "world_session.h"
 
@@ -24,7 +25,8 @@ const char* kCheckHelp =
     "\n"
     "It also predicts the stability limit of the world's method from\n"
     "lambda_max of the bond stiffness K (power iteration; docs/model.md section 6)\n"
-    "and warns when the step is beyond the limit or within 10% of it.\n"
+    "and warns when the step is beyond the limit or within 10% of it, and\n"
+    "when the world has entities and no terrain (they fall freely).\n"
     "\n"
     "It refuses what `run` would before its first step: output names that are\n"
     "absolute or leave the output folder with '..' (unless --allow-any-path),\n"
@@ -94,6 +96,7 @@ int check_command(const std::vector<std::string>& argv) {
                 plural(sim.particles() - sim.moving(), "static particle").c_str(),
                 plural(static_cast<long long>(sim.figures().bonds), "bond").c_str());
     std::fputs(entity_lines(sim, args.flag("per-entity")).c_str(), stdout);
+    warn_without_terrain(sim, args.positionals()[0]);
     const StabilityPrediction pred = predict_stability(sim);
     const std::string verdict = stability_verdict(sim, pred);
     if (sim.auto_method()) {
