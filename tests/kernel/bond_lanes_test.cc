@@ -90,7 +90,7 @@ Eigen::Matrix3Xd pair_path(const World& world) {
   Eigen::Matrix3Xd bond = Eigen::Matrix3Xd::Constant(3, st.moving, -7.0);
   world.bonds.size_world_scratch();
   gather_bond_positions(world.bonds, st, 0, st.moving);
-  compute_bond_terms(world.bonds, 0, st.moving);
+  compute_bond_terms(world.bonds, 0, st.moving, Simd::Baseline);
   compute_bond_forces(world.bonds, st, 0, st.moving, bond);
   return bond;
 }
@@ -99,10 +99,10 @@ bool same_bits(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
 }
 
-std::vector<LaneKernel> kernels_here() {
-  std::vector<LaneKernel> k;
-  for (const LaneKernel kernel : {LaneKernel::Portable, LaneKernel::Avx2, LaneKernel::Avx512}) {
-    if (lane_kernel_runs_here(kernel)) k.push_back(kernel);
+std::vector<Simd> kernels_here() {
+  std::vector<Simd> k;
+  for (const Simd kernel : kSimdVariants) {
+    if (simd_runs_here(kernel)) k.push_back(kernel);
   }
   return k;
 }
@@ -197,7 +197,7 @@ TEST(BondLanes, EveryKernelAndCutGivesThePairPathsBits) {
   const Eigen::Matrix3Xd expected = pair_path(*world);
   const int entities = static_cast<int>(world->layout.entities.size());
   ASSERT_GE(kernels_here().size(), 1u);
-  for (const LaneKernel kernel : kernels_here()) {
+  for (const Simd kernel : kernels_here()) {
     // Whole; cut at every entity (each piece one entity: every group split
     // lane by lane); cut in threes (pieces starting and ending inside groups).
     for (const int piece : {entities, 1, 3}) {
@@ -205,7 +205,7 @@ TEST(BondLanes, EveryKernelAndCutGivesThePairPathsBits) {
       for (int e0 = 0; e0 < entities; e0 += piece) {
         compute_entity_bonds(world->bonds, st, world->layout, e0, std::min(entities, e0 + piece), bond, kernel);
       }
-      EXPECT_TRUE(same_bits(bond, expected)) << "kernel " << static_cast<int>(kernel) << ", pieces of " << piece;
+      EXPECT_TRUE(same_bits(bond, expected)) << "kernel " << simd_name(kernel) << ", pieces of " << piece;
     }
   }
   // The coincident pair contributes zero, not NaN.
@@ -217,7 +217,8 @@ TEST(BondLanes, EqualsTheLiteralSumInAscendingJ) {
   const State& st = world->state;
   const DenseReference dense(*world);
   Eigen::Matrix3Xd bond(3, st.moving);
-  compute_entity_bonds(world->bonds, st, world->layout, 0, static_cast<int>(world->layout.entities.size()), bond);
+  compute_entity_bonds(world->bonds, st, world->layout, 0, static_cast<int>(world->layout.entities.size()), bond,
+                       world->simd);
   int compared = 0;
   for (int i = 0; i < st.moving; ++i) {
     Eigen::Vector3d b = Eigen::Vector3d::Zero();

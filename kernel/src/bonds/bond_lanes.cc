@@ -175,14 +175,14 @@ __attribute__((target("avx2"))) void job_avx2(const LaneJob& job) { run_job<4>(j
 __attribute__((target("avx512f"))) void job_avx512(const LaneJob& job) { run_job<8>(job); }
 #endif
 
-void run_job_on(LaneKernel kernel, const LaneJob& job) {
-  if (!lane_kernel_runs_here(kernel)) throw std::invalid_argument("lane kernel not supported by this CPU");
-  switch (kernel) {
+void run_job_on(Simd simd, const LaneJob& job) {
+  if (!simd_runs_here(simd)) throw std::invalid_argument("lane kernel not supported by this CPU");
+  switch (simd) {
 #ifdef SIXMAT_LANES_X86
-    case LaneKernel::Avx512:
+    case Simd::Avx512:
       job_avx512(job);
       break;
-    case LaneKernel::Avx2:
+    case Simd::Avx2:
       job_avx2(job);
       break;
 #endif
@@ -311,32 +311,8 @@ std::size_t BondLanes::bytes() const {
          (rest.capacity() + strip_rest.capacity()) * sizeof(double) + row_strips.capacity() * sizeof(RowStrip);
 }
 
-bool lane_kernel_runs_here(LaneKernel k) {
-  switch (k) {
-    case LaneKernel::Portable:
-      return true;
-#ifdef SIXMAT_LANES_X86
-    case LaneKernel::Avx2:
-      return __builtin_cpu_supports("avx2");
-    case LaneKernel::Avx512:
-      return __builtin_cpu_supports("avx512f");
-#else
-    default:
-      return false;
-#endif
-  }
-  return false;
-}
-
-LaneKernel best_lane_kernel() {
-  static const LaneKernel best = lane_kernel_runs_here(LaneKernel::Avx512) ? LaneKernel::Avx512
-                                 : lane_kernel_runs_here(LaneKernel::Avx2) ? LaneKernel::Avx2
-                                                                            : LaneKernel::Portable;
-  return best;
-}
-
 void compute_lane_group(const BondLanes& lanes, const BlockLayout& layout, int g, int e0, int e1,
-                        const double* p, double* bond, LaneKernel kernel) {
+                        const double* p, double* bond, Simd simd) {
   const BondLanes::Group& group = lanes.groups[g];
   const int lane0 = std::max(e0, group.first_entity) - group.first_entity;
   const int lane1 = std::min(e1, group.first_entity + group.lanes) - group.first_entity;
@@ -358,7 +334,7 @@ void compute_lane_group(const BondLanes& lanes, const BlockLayout& layout, int g
       x[2 * n + kLanes * l + r] = q[2];
     }
   }
-  run_job_on(kernel, {&lanes, &group, 0, 0, a});
+  run_job_on(simd, {&lanes, &group, 0, 0, a});
   for (int r = lane0; r < lane1; ++r) {
     for (int l = 0; l < group.rows; ++l) {
       double* out = bond + 3 * static_cast<std::size_t>(first_row[r] + l);
@@ -370,7 +346,7 @@ void compute_lane_group(const BondLanes& lanes, const BlockLayout& layout, int g
 }
 
 void compute_row_strips(const BondLanes& lanes, const BlockLayout& layout, int e, const double* p, double* bond,
-                        LaneKernel kernel) {
+                        Simd simd) {
   const std::uint32_t b0 = lanes.entity_strips[e], b1 = lanes.entity_strips[e + 1];
   if (b0 == b1) return;
   const Block block = layout.entities[e].block;
@@ -385,7 +361,7 @@ void compute_row_strips(const BondLanes& lanes, const BlockLayout& layout, int e
   }
   // The last strip's lanes past the entity: bonded to nothing, any finite value.
   for (std::size_t l = static_cast<std::size_t>(block.count); l < n; ++l) x[l] = x[n + l] = x[2 * n + l] = 0.0;
-  run_job_on(kernel, {&lanes, nullptr, b0, b1, a});
+  run_job_on(simd, {&lanes, nullptr, b0, b1, a});
   for (int l = 0; l < block.count; ++l) {
     double* out = bond + 3 * static_cast<std::size_t>(block.first + l);
     out[0] = a.bx[l];

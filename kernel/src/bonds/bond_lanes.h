@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "core/blocks.h"
+#include "core/simd.h"
 
 namespace sixmat {
 
@@ -74,21 +75,15 @@ struct BondLanes {
   bool covers_every_entity() const;
 };
 
-/// The instruction sets the group kernel is compiled for; every one gives
-/// the same bits.
-enum class LaneKernel { Portable, Avx2, Avx512 };
-/// The fastest this CPU runs.
-LaneKernel best_lane_kernel();
-bool lane_kernel_runs_here(LaneKernel k);
-
 /// B (bond.col(i) for each row i, bond laid out as State::bond) of the rows of
-/// group g's entities within [e0, e1), from positions p (as State::p). The
-/// group's other entities are read, not written.
+/// group g's entities within [e0, e1), from positions p (as State::p), in
+/// the lanes of `simd` (every variant gives the same bits). The group's
+/// other entities are read, not written.
 void compute_lane_group(const BondLanes& lanes, const BlockLayout& layout, int g, int e0, int e1,
-                        const double* p, double* bond, LaneKernel kernel = best_lane_kernel());
+                        const double* p, double* bond, Simd simd);
 
 /// B of the rows of entity e (which has row strips), as compute_lane_group.
 void compute_row_strips(const BondLanes& lanes, const BlockLayout& layout, int e, const double* p, double* bond,
-                        LaneKernel kernel = best_lane_kernel());
+                        Simd simd);
 
 }  // namespace sixmat

@@ -145,15 +145,24 @@ inline void pair_term(double dx, double dy, double dz, double rest, double& tx, 
 }
 
 // Pairs k0..k1 of a row at (xi, yi, zi) whose partners are j0, j0 + 1, ...:
-// contiguous loads, so the loop vectorises.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void contiguous_terms(const double* __restrict px, const double* __restrict py,
-                      const double* __restrict pz, const double* __restrict rest, double xi,
-                      double yi, double zi, std::uint32_t n, double* __restrict tx,
-                      double* __restrict ty, double* __restrict tz) {
-  for (std::uint32_t k = 0; k < n; ++k) {
+// contiguous loads, so the loop vectorises (in each variant's lanes).
+struct ContiguousRow {
+  const double *px, *py, *pz, *rest;
+  double xi, yi, zi;
+  std::uint32_t n;
+  double *tx, *ty, *tz;
+};
+
+__attribute__((always_inline)) inline void contiguous_terms(const ContiguousRow& row) {
+  const double* __restrict px = row.px;
+  const double* __restrict py = row.py;
+  const double* __restrict pz = row.pz;
+  const double* __restrict rest = row.rest;
+  double* __restrict tx = row.tx;
+  double* __restrict ty = row.ty;
+  double* __restrict tz = row.tz;
+  const double xi = row.xi, yi = row.yi, zi = row.zi;
+  for (std::uint32_t k = 0; k < row.n; ++k) {
     const double dx = px[k] - xi, dy = py[k] - yi, dz = pz[k] - zi;
     const double r2 = dx * dx + dy * dy + dz * dz;
     // Divided unconditionally so the loop if-converts; the select discards
@@ -166,9 +175,30 @@ void contiguous_terms(const double* __restrict px, const double* __restrict py,
   }
 }
 
+void contiguous_baseline(const ContiguousRow& row) { contiguous_terms(row); }
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx2"))) void contiguous_avx2(const ContiguousRow& row) { contiguous_terms(row); }
+__attribute__((target("avx512f"))) void contiguous_avx512(const ContiguousRow& row) { contiguous_terms(row); }
+#endif
+
+void contiguous_terms_in(Simd simd, const ContiguousRow& row) {
+  switch (simd) {
+#if defined(__GNUC__) && defined(__x86_64__)
+    case Simd::Avx512:
+      contiguous_avx512(row);
+      return;
+    case Simd::Avx2:
+      contiguous_avx2(row);
+      return;
+#endif
+    default:
+      contiguous_baseline(row);
+  }
+}
+
 }  // namespace
 
-void compute_bond_terms(const BondRows& bonds, int begin, int end) {
+void compute_bond_terms(const BondRows& bonds, int begin, int end, Simd simd) {
   const double *px = bonds.px.data(), *py = bonds.py.data(), *pz = bonds.pz.data();
   for (int i = begin; i < end; ++i) {
     const std::uint32_t k0 = bonds.row_pairs[i], k1 = bonds.row_pairs[i + 1];
@@ -176,8 +206,8 @@ void compute_bond_terms(const BondRows& bonds, int begin, int end) {
     const double xi = px[i], yi = py[i], zi = pz[i];
     if (bonds.row_contiguous[i]) {
       const std::uint32_t j0 = bonds.pair_j[k0];
-      contiguous_terms(px + j0, py + j0, pz + j0, bonds.pair_rest_sq.data() + k0, xi, yi, zi, k1 - k0,
-                       bonds.tx.data() + k0, bonds.ty.data() + k0, bonds.tz.data() + k0);
+      contiguous_terms_in(simd, {px + j0, py + j0, pz + j0, bonds.pair_rest_sq.data() + k0, xi, yi, zi, k1 - k0,
+                                 bonds.tx.data() + k0, bonds.ty.data() + k0, bonds.tz.data() + k0});
       continue;
     }
     for (std::uint32_t k = k0; k < k1; ++k) {
@@ -230,18 +260,18 @@ void compute_bond_forces(const BondRows& bonds, const State&, int begin, int end
 }
 
 void compute_entity_bonds(const BondRows& bonds, const State& state, const BlockLayout& layout, int e0, int e1,
-                          Eigen::Matrix3Xd& bond, LaneKernel kernel) {
+                          Eigen::Matrix3Xd& bond, Simd simd) {
   const std::vector<int>& group_of = bonds.lanes.group_of;
   for (int e = e0; e < e1;) {
     const int g = group_of.empty() ? -1 : group_of[e];
     if (g >= 0) {
-      compute_lane_group(bonds.lanes, layout, g, e, e1, state.p.data(), bond.data(), kernel);
+      compute_lane_group(bonds.lanes, layout, g, e, e1, state.p.data(), bond.data(), simd);
       const BondLanes::Group& group = bonds.lanes.groups[g];
       e = std::min(e1, group.first_entity + group.lanes);
       continue;
     }
     if (bonds.lanes.has_row_strips(e)) {
-      compute_row_strips(bonds.lanes, layout, e, state.p.data(), bond.data(), kernel);
+      compute_row_strips(bonds.lanes, layout, e, state.p.data(), bond.data(), simd);
       ++e;
       continue;
     }
@@ -253,7 +283,7 @@ void compute_entity_bonds(const BondRows& bonds, const State& state, const Block
     const Block last = layout.entities[end - 1].block;
     const int r1 = last.first + last.count;
     gather_bond_positions(bonds, state, r0, r1);
-    compute_bond_terms(bonds, r0, r1);
+    compute_bond_terms(bonds, r0, r1, simd);
     compute_bond_forces(bonds, state, r0, r1, bond);
     e = end;
   }

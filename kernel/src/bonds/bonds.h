@@ -63,14 +63,14 @@ struct BondRows {
 void gather_bond_positions(const BondRows& bonds, const State& state, int begin, int end);
 
 /// The term (p_j - p_i)(1 - L0^2/|p_j - p_i|^2) of the pairs of rows [begin, end)
-/// into tx, ty, tz (zero for a coincident pair).
-void compute_bond_terms(const BondRows& bonds, int begin, int end);
+/// into tx, ty, tz (zero for a coincident pair), contiguous rows in the lanes of `simd`.
+void compute_bond_terms(const BondRows& bonds, int begin, int end, Simd simd);
 
 /// B for the rows of entities [e0, e1): entities in lane groups or row
 /// strips through them, the others by the pair path (the three functions
-/// above), with the same bits.
+/// above), with the same bits for every `simd`.
 void compute_entity_bonds(const BondRows& bonds, const State& state, const BlockLayout& layout, int e0, int e1,
-                          Eigen::Matrix3Xd& bond, LaneKernel kernel = best_lane_kernel());
+                          Eigen::Matrix3Xd& bond, Simd simd);
 
 /// B for moving rows [begin, end) from the pair terms: bond.col(i) = sum_j b_ij (p_j - p_i)(1 - L0^2 / |p_j - p_i|^2),
 /// summed in ascending j; a coincident pair contributes zero.

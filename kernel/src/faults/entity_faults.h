@@ -19,7 +19,16 @@ namespace sixmat {
 
 class EntityFaults {
  public:
-  explicit EntityFaults(int entities) : thrown_(entities), non_finite_(entities, -1), out_of_memory_(entities, 0) {}
+  explicit EntityFaults(int entities = 0) { reset(entities); }
+
+  /// No fault kept, for `entities` entities (the storage is kept: a step
+  /// reuses it rather than allocating its lists again).
+  void reset(int entities) {
+    thrown_.resize(static_cast<std::size_t>(entities));
+    for (std::string& s : thrown_) s.clear();
+    non_finite_.assign(static_cast<std::size_t>(entities), -1);
+    out_of_memory_.assign(static_cast<std::size_t>(entities), 0);
+  }
 
   /// Runs hook(e) for entities [begin, end), keeping what it throws, then
   /// checks the entity's columns of `out` (while they are in cache).

@@ -22,9 +22,9 @@ void bond_forces(World& world, int e0, int e1);
 /// C of rows [r0, r1) into state.contact (the candidates must be current).
 void contact_forces(World& world, int r0, int r1);
 /// v' = ((d v + B) + C) + R and p' = p + t v' for rows [begin, end), written
-/// component by component so the rounding is the formula's; false when a
-/// result is not finite.
-bool integrate_rows(State& state, double t, int begin, int end);
+/// component by component so the rounding is the formula's (the same bits
+/// in every variant's lanes); false when a result is not finite.
+bool integrate_rows(State& state, double t, int begin, int end, Simd simd);
 /// m_next of entity e = M(p, m) (its columns of m on entry).
 void remember_entity(World& world, int e);
 

@@ -52,12 +52,21 @@ void run_pieces(World& world, const RowParts& parts, const std::vector<Piece>& p
   PhaseLaps first_piece(false);
   std::vector<double> piece_seconds(timed ? pieces.size() : 0, 0.0);
   const Clock::time_point start = timed ? Clock::now() : Clock::time_point{};
-  world.pool().parallel_items(first, [&](int k) {
-    const Clock::time_point piece_start = timed ? Clock::now() : Clock::time_point{};
-    PhaseLaps laps(timed && k == 0);
-    work(k, pieces[k], laps);
-    if (timed && k == 0) first_piece = laps;
-    if (timed) piece_seconds[k] = std::chrono::duration<double>(Clock::now() - piece_start).count();
+  // One reference captured: the job's std::function keeps it inline (a
+  // lambda of several references would be allocated every step).
+  struct Job {
+    const std::vector<Piece>& pieces;
+    const std::function<void(int, const Piece&, PhaseLaps&)>& work;
+    bool timed;
+    PhaseLaps& first_piece;
+    std::vector<double>& piece_seconds;
+  } job{pieces, work, timed, first_piece, piece_seconds};
+  world.pool().parallel_items(first, [&job](int k) {
+    const Clock::time_point piece_start = job.timed ? Clock::now() : Clock::time_point{};
+    PhaseLaps laps(job.timed && k == 0);
+    job.work(k, job.pieces[k], laps);
+    if (job.timed && k == 0) job.first_piece = laps;
+    if (job.timed) job.piece_seconds[k] = std::chrono::duration<double>(Clock::now() - piece_start).count();
   });
   if (!timed) return;
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();

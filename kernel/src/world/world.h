@@ -20,6 +20,7 @@
 #include "sixmat/method.h"
 #include "core/profile.h"
 #include "core/settings.h"
+#include "core/simd.h"
 #include "parallel/row_parts.h"
 #include "core/state.h"
 #include "contacts/terrain_grid.h"
@@ -47,6 +48,10 @@ class World {
   WorldSettings settings;
   Profile profile;
   std::int64_t step_count = 0;  // steps taken
+  /// The lanes the kernel's loops run in (core/simd.h): SIXMAT_SIMD's
+  /// variant when the world is made, else the widest this CPU runs. Any
+  /// variant gives the same bits.
+  Simd simd = simd_from_environment();
   std::shared_ptr<MethodScratch> method_scratch;  // made on first use by integrator.cc
   RunawayLimits runaway_limits;
   /// The likely cause of a divergence for its message (faults/divergence.h);
