@@ -49,15 +49,95 @@ const std::vector<double>* runaway_limits(World& world) {
   return &r.limit_sq;
 }
 
+namespace {
+
+// The runaway test of one row's pairs k0..k1, from coordinates as separate
+// arrays (x[j - lo] is particle j's): whether any pair is longer than its
+// limit. Without a branch per pair (a runaway is the rare case), and with
+// contiguous loads where the partners are j0, j0 + 1, ..., which vectorise.
+struct RunawayRow {
+  const double *x, *y, *z, *limit;
+  const std::uint32_t* pair_j;
+  int lo;
+  double xi, yi, zi;
+  std::uint32_t k0, k1;
+  bool contiguous;
+};
+
+__attribute__((always_inline)) inline bool runaway_in_row(const RunawayRow& r) {
+  std::uint64_t over = 0;
+  if (r.contiguous) {
+    const std::size_t j0 = r.pair_j[r.k0] - static_cast<std::size_t>(r.lo);
+    const double* __restrict x = r.x + j0;
+    const double* __restrict y = r.y + j0;
+    const double* __restrict z = r.z + j0;
+    const double* __restrict limit = r.limit + r.k0;
+    const std::uint32_t n = r.k1 - r.k0;
+    for (std::uint32_t k = 0; k < n; ++k) {
+      const double dx = x[k] - r.xi, dy = y[k] - r.yi, dz = z[k] - r.zi;
+      over |= static_cast<std::uint64_t>(dx * dx + dy * dy + dz * dz > limit[k]);
+    }
+    return over != 0;
+  }
+  for (std::uint32_t k = r.k0; k < r.k1; ++k) {
+    const std::size_t j = r.pair_j[k] - static_cast<std::size_t>(r.lo);
+    const double dx = r.x[j] - r.xi, dy = r.y[j] - r.yi, dz = r.z[j] - r.zi;
+    over |= static_cast<std::uint64_t>(dx * dx + dy * dy + dz * dz > r.limit[k]);
+  }
+  return over != 0;
+}
+
+bool runaway_baseline(const RunawayRow& r) { return runaway_in_row(r); }
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx2"))) bool runaway_avx2(const RunawayRow& r) { return runaway_in_row(r); }
+__attribute__((target("avx512f"))) bool runaway_avx512(const RunawayRow& r) { return runaway_in_row(r); }
+#endif
+
+bool runaway_in(Simd simd, const RunawayRow& r) {
+  switch (simd) {
+#if defined(__GNUC__) && defined(__x86_64__)
+    case Simd::Avx512:
+      return runaway_avx512(r);
+    case Simd::Avx2:
+      return runaway_avx2(r);
+#endif
+    default:
+      return runaway_baseline(r);
+  }
+}
+
+}  // namespace
+
 int first_runaway_row(const World& world, const Eigen::Ref<const Eigen::Matrix3Xd>& p, const std::vector<double>& limit_sq,
                       int begin, int end) {
   const BondRows& bonds = world.bonds;
+  const std::uint32_t* row_pairs = bonds.row_pairs.data();
+  const std::uint32_t* pair_j = bonds.pair_j.data();
+  // The particles the rows' pairs reach (partners ascending within a row).
+  int lo = begin, hi = end;
   for (int i = begin; i < end; ++i) {
-    for (std::uint32_t k = bonds.row_pairs[i]; k < bonds.row_pairs[i + 1]; ++k) {
-      const int j = static_cast<int>(bonds.pair_j[k]);
-      const double dx = p(0, j) - p(0, i), dy = p(1, j) - p(1, i), dz = p(2, j) - p(2, i);
-      if (dx * dx + dy * dy + dz * dz > limit_sq[k]) return i;
-    }
+    if (row_pairs[i] == row_pairs[i + 1]) continue;
+    lo = std::min(lo, static_cast<int>(pair_j[row_pairs[i]]));
+    hi = std::max(hi, static_cast<int>(pair_j[row_pairs[i + 1] - 1]) + 1);
+  }
+  if (lo >= hi) return end;
+  // Their coordinates as separate arrays (the calling thread's scratch).
+  thread_local std::vector<double> scratch;
+  const std::size_t n = static_cast<std::size_t>(hi - lo);
+  if (scratch.size() < 3 * n) scratch.resize(3 * n);
+  double *x = scratch.data(), *y = x + n, *z = y + n;
+  for (std::size_t l = 0; l < n; ++l) {
+    const int j = lo + static_cast<int>(l);
+    x[l] = p(0, j);
+    y[l] = p(1, j);
+    z[l] = p(2, j);
+  }
+  for (int i = begin; i < end; ++i) {
+    if (row_pairs[i] == row_pairs[i + 1]) continue;
+    const std::size_t l = static_cast<std::size_t>(i - lo);
+    const RunawayRow row{x, y, z, limit_sq.data(), pair_j, lo, x[l], y[l], z[l], row_pairs[i], row_pairs[i + 1],
+                         bonds.row_contiguous[i] != 0};
+    if (runaway_in(world.simd, row)) return i;
   }
   return end;
 }
