@@ -17,6 +17,13 @@ target_link_libraries(scale_bench PRIVATE sixmat::sixmat benchmark::benchmark)
 target_compile_definitions(scale_bench PRIVATE SIXMAT_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 sixmat_needs_product_plugins(scale_bench)
 
+# simd_bench: the model's scenes under each SIMD variant this CPU runs
+# (SIXMAT_SIMD), in one run, with the ratios to the baseline variant.
+add_executable(simd_bench simd_bench.cc)
+target_link_libraries(simd_bench PRIVATE sixmat::sixmat benchmark::benchmark)
+target_compile_definitions(simd_bench PRIVATE SIXMAT_WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+sixmat_needs_product_plugins(simd_bench)
+
 # scale_charts: the README's two log-log charts of cost per step (moving
 # particles; terrain size), PNGs through viz/plot.h (scripts/scale_charts.sh).
 if(TARGET sixmat::viz)
