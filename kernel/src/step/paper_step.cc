@@ -110,31 +110,22 @@ __attribute__((always_inline)) inline std::uint64_t integrate_row(const Integrat
 }
 
 // W rows at a time as 3 vectors of W doubles (the rows' 3 W components in
-// memory order); d of each component's row by a shuffle of the rows' d. The
+// memory order), each lane with the d of its component's row. The
 // same operations on every component as integrate_row, so the same bits.
 template <int W>
 struct Lanes {
   typedef double V __attribute__((vector_size(W * sizeof(double))));
-  typedef std::int64_t M __attribute__((vector_size(W * sizeof(double))));
   typedef std::uint64_t U __attribute__((vector_size(W * sizeof(double))));
 };
 
 template <int W>
 __attribute__((always_inline)) inline bool integrate_job(const IntegrateJob& job) {
   using V = typename Lanes<W>::V;
-  using M = typename Lanes<W>::M;
   using U = typename Lanes<W>::U;
-  // Lane l of vector c holds component 3 i0 + c W + l, of row i0 + (c W + l) / 3.
-  M pick[3];
-  for (int c = 0; c < 3; ++c) {
-    for (int l = 0; l < W; ++l) pick[c][l] = (c * W + l) / 3;
-  }
   const V t = V{} + job.t;
   U bad = {};
   int i = job.begin;
   for (; i + W <= job.end; i += W) {
-    V d;
-    std::memcpy(&d, job.d + i, sizeof d);
     for (int c = 0; c < 3; ++c) {
       const std::size_t k = 3 * static_cast<std::size_t>(i) + static_cast<std::size_t>(c) * W;
       V v0, b, cc, r, p0;
@@ -143,7 +134,9 @@ __attribute__((always_inline)) inline bool integrate_job(const IntegrateJob& job
       std::memcpy(&cc, job.contact + k, sizeof cc);
       std::memcpy(&r, job.r + k, sizeof r);
       std::memcpy(&p0, job.p + k, sizeof p0);
-      const V dc = __builtin_shuffle(d, pick[c]);
+      // Lane l holds component 3 i + c W + l, of row i + (c W + l) / 3.
+      V dc;
+      for (int l = 0; l < W; ++l) dc[l] = job.d[i + (c * W + l) / 3];
       const V v = ((dc * v0 + b) + cc) + r;
       const V p = p0 + t * v;
       std::memcpy(job.v_next + k, &v, sizeof v);
