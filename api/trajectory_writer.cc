@@ -70,16 +70,9 @@ TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& file, bool terra
 
 TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& file, TrajectoryOptions options,
                                    int frames_written)
-    : file_(file),
-      terrain_file_(trajectory_terrain_file(file)),
-      options_(options),
-      netcdf_(is_netcdf_name(file)),
-      frames_(frames_written) {
-  if (netcdf_) return;  // opened with the first frame, which gives its layout
-  out_ = std::fopen(file.c_str(), frames_written > 0 ? "ab" : "wb");
-  if (!out_)
-    throw std::runtime_error(file.string() + ": cannot write trajectory: " + std::strerror(errno));
-}
+    // Opened as every output is (support/file_write.h): never through a link,
+    // never into a FIFO or device.
+    : TrajectoryWriter(open_file_for_writing(file, frames_written > 0), file, options, frames_written) {}
 
 TrajectoryWriter::TrajectoryWriter(int fd, const std::filesystem::path& file,
                                    bool terrain_every_frame, int frames_written)

@@ -43,10 +43,13 @@ StateFile read_state_rows(const std::string& file, const std::set<std::string>& 
       out.errors.push_back(file + ": " + std::to_string(e.size()) + " bytes; a state file is at most " +
                            std::to_string(kMaxStateFileBytes) + " (it is refused unread)");
     } else {
-      // A missing file is said plainly; another reason (a FIFO, a folder) is named.
+      // The reader's reason without the file's name, which the message gives once:
+      // "(No such file or directory)", "(cannot read the state file: it is a pipe ...)".
       std::string why = e.what();
-      const std::string plain = file + ": cannot open the state file";
-      why = why == plain ? "" : " (" + (why.rfind(file + ": ", 0) == 0 ? why.substr(file.size() + 2) : why) + ")";
+      if (why.rfind(file + ": ", 0) == 0) why = why.substr(file.size() + 2);
+      const std::string opening = "cannot open the state file (";
+      if (why.rfind(opening, 0) == 0 && why.back() == ')') why = why.substr(opening.size(), why.size() - opening.size() - 1);
+      why = why.empty() ? "" : " (" + why + ")";
       out.errors.push_back(named_at + ": cannot open the state file '" + shown(file) + "'" + why);
     }
     return out;

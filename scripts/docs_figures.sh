@@ -38,6 +38,7 @@ manifest=(
   "roller_flat.png|made|run_roller_flat"
   "roller_rough_road.png|made|run_roller_rough_road"
   "menagerie.png|made|run_menagerie"
+  "formula_caterpillar_rough_road.png|made|run_caterpillar_rough_road"
   "fig2_right_top.png|made|render_fig2_right_top"
   "stability_inchworm_flat.csv|made|stability_inchworm_flat"
   "stability_inchworm_flat_h.png|made|stability_inchworm_flat"
@@ -82,6 +83,10 @@ run_inchworm_rough_road() {
 run_roller_flat() { run_world "$1" roller_flat roller_flat.png; }
 run_roller_rough_road() { run_world "$1" roller_rough_road roller_rough_road.png; }
 run_menagerie() { run_world "$1" menagerie menagerie.png; }
+run_caterpillar_rough_road() {  # docs/formulas.md section 7
+  run_world "$1" caterpillar_rough_road caterpillar_rough_road.png
+  mv "$1/caterpillar_rough_road.png" "$1/formula_caterpillar_rough_road.png"
+}
 render_fig2_right_top() {  # docs/pictures.md, Figure 2 right
   "$sixmat" render "$root/worlds/roller_right_edge.toml" --steps 430 --view top --out "$1/fig2_right_top.png"
 }

@@ -123,4 +123,40 @@ void write_file_durably(const std::filesystem::path& file, std::string_view byte
   ::close(dirfd);
 }
 
+int open_file_for_writing(const std::filesystem::path& file, bool append) {
+  const std::string leaf = file.filename().string();
+  if (leaf.empty() || leaf == "." || leaf == "..") {
+    throw OutputPathError(file.string() + ": names a folder, not a file");
+  }
+  const std::filesystem::path dir =
+      file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  const int dirfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dirfd < 0) io_failure(file.string(), "cannot open its folder", errno);
+  int fd = -1;
+  try {
+    refuse_special(dirfd, leaf, file.string());
+    // O_NOFOLLOW and O_NONBLOCK: a link or FIFO planted after the check fails
+    // the open (or opens without blocking) and is refused by fstat below.
+    const int mode = O_WRONLY | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK | (append ? O_APPEND : O_TRUNC);
+    fd = ::openat(dirfd, leaf.c_str(), mode, 0644);
+    if (fd < 0) {
+      const int err = errno;
+      refuse_special(dirfd, leaf, file.string());
+      io_failure(file.string(), "cannot write", err);
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+      throw OutputPathError(file.string() + ": is not a regular file; it is neither written nor replaced");
+    }
+    // Writes may block as on any regular file.
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  } catch (...) {
+    if (fd >= 0) ::close(fd);
+    ::close(dirfd);
+    throw;
+  }
+  ::close(dirfd);
+  return fd;
+}
+
 }  // namespace sixmat

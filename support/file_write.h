@@ -43,4 +43,12 @@ void write_file_at(int dirfd, const std::string& leaf, const std::string& shown,
 /// link followed or a special file replaced.
 void write_file_durably(const std::filesystem::path& file, std::string_view bytes);
 
+/// Opens `file` for writing in place, a frame at a time (a trajectory a
+/// script writes): truncated, or with `append` added to. The folder is
+/// reached as written; the file itself must be a regular file or absent: a
+/// link, FIFO, device node, socket or folder there is refused (OutputPathError)
+/// before a byte is written, and never blocks the open. Returns the
+/// descriptor; the caller closes it.
+int open_file_for_writing(const std::filesystem::path& file, bool append);
+
 }  // namespace sixmat

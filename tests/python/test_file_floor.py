@@ -1,7 +1,8 @@
 """The module on the file floor of every door: overrides with an empty key,
 thread counts outside 0..256 and a thread count changed while another thread
-steps are refused (not a crash, not clamped), and a checkpoint never replaces
-a FIFO or a link with a regular file."""
+steps are refused (not a crash, not clamped), and a checkpoint or a
+trajectory never replaces a FIFO or a link with a regular file, nor blocks on
+a FIFO."""
 import os
 import threading
 
@@ -74,6 +75,26 @@ def test_a_checkpoint_never_replaces_a_fifo_or_a_link(tmp_path):
     w.checkpoint(str(tmp_path / "run.ckpt"))  # a regular file is written as before
     assert (tmp_path / "run.ckpt").stat().st_size > 0
     assert [p.name for p in tmp_path.iterdir() if ".tmp." in p.name] == []
+
+
+@pytest.mark.parametrize("name", ["t.xyz", "t.nc"])
+def test_a_trajectory_never_writes_into_a_fifo_or_through_a_link(tmp_path, name):
+    fifo = tmp_path / ("fifo_" + name)
+    os.mkfifo(fifo)
+    with pytest.raises(Exception, match="is a FIFO, not a regular file"):
+        sixmat.Trajectory(str(fifo))
+    assert fifo.is_fifo()
+    precious = tmp_path / "precious.txt"
+    precious.write_text("precious\n")
+    link = tmp_path / ("link_" + name)
+    link.symlink_to(precious)
+    with pytest.raises(Exception, match="is a symbolic link, not a regular file"):
+        sixmat.Trajectory(str(link))
+    assert link.is_symlink() and precious.read_text() == "precious\n"
+    w = sixmat.World.load(world("roller_flat.toml"), threads=1)
+    t = sixmat.Trajectory(str(tmp_path / name))  # a regular file is written as before
+    t.write(w)
+    assert t.frames == 1 and (tmp_path / name).stat().st_size > 0
 
 
 def _exec_class(body):

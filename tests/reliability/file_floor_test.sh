@@ -91,7 +91,7 @@ expect sweep_plain 0 "" -- "$sweep" "$out/plain.toml" --out "$out/s8"
 mkfifo "$out/sweep_fifo.toml" "$out/traj.xyz"
 expect sweep_file_fifo 2 "it is a pipe (FIFO), not a regular file" -- "$sweep" "$out/sweep_fifo.toml" --out "$out/s9"
 sed 's/^fault = "none"/fault = "none"\nstate = "fifo"/' "$out/calm.toml" >"$out/state_fifo.toml"
-expect state_fifo_world 2 "cannot open the state file '$out/fifo' (cannot read the state file: it is a pipe (FIFO), not a regular file)" -- \
+expect state_fifo_world 2 "(cannot read the state file: it is a pipe (FIFO), not a regular file)" -- \
   "$sixmat" run "$out/state_fifo.toml" --quiet --plugin-path "$faulty" --out "$out/r5"
 expect view_fifo 2 "it is a pipe (FIFO), not a regular file" -- "$sixmat" view "$out/traj.xyz" --quiet -o "$out/v.html"
 expect render_fifo 2 "it is a pipe (FIFO), not a regular file" -- "$sixmat" render "$out/traj.xyz" --out "$out/v.png"

@@ -165,7 +165,7 @@ TEST(StartState, ShapeAndContentErrorsNameFileAndLine) {
 
 TEST(StartState, AMissingFileIsNamedWhereItWasGiven) {
   const std::string got = error_of(kTwoEntities, {{"entity.worm.state", "no_such.csv"}});
-  EXPECT_EQ(got, "--set entity.worm.state=no_such.csv: cannot open the state file 'no_such.csv'");
+  EXPECT_EQ(got, "--set entity.worm.state=no_such.csv: cannot open the state file 'no_such.csv' (No such file or directory)");
 }
 
 TEST(StartState, TheKernelRefusesAStateOfAnotherSize) {
