@@ -344,6 +344,12 @@ double Simulation::max_bond_stretch(int e) const {
 
 const TerrainQueries& Simulation::terrain_queries() const { return impl_->w().grid; }
 
+const MovingQueries& Simulation::moving_queries() const {
+  World& w = impl_->w();
+  w.moving_index.begin_step(w.state, w.layout, w.collisions);  // positions may have been edited
+  return w.moving_index;
+}
+
 std::string Simulation::state_csv() const {
   const World& w = impl_->w();
   std::string out = "index,entity,local,x,y,z,vx,vy,vz,mx,my,mz\n";

@@ -2,7 +2,7 @@
 #   sixmat_dense_twin  the dense twin (sixmat/testing/dense_twin.h) over the plugin headers alone
 #   sixmat_testing     one-entity worlds, fake contexts, state comparison (sixmat/testing.h),
 #                      over libsixmat's public API only
-add_library(sixmat_dense_twin STATIC dense_twin.cc)
+add_library(sixmat_dense_twin STATIC dense_twin.cc brute_force_moving.cc)
 add_library(sixmat::dense_twin ALIAS sixmat_dense_twin)
 target_link_libraries(sixmat_dense_twin PUBLIC sixmat_plugin_api)
 set_target_properties(sixmat_dense_twin PROPERTIES EXPORT_NAME dense_twin)

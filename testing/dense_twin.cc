@@ -117,7 +117,9 @@ DenseTwin::DenseTwin(DenseScene scene, Rows rows)
       p0_(std::move(scene.p0)),
       d_(std::move(scene.d)),
       steps_(scene.step),
-      terrain_(p_, moving_, n_ - moving_) {
+      terrain_(p_, moving_, n_ - moving_),
+      moving_queries_(p_, moving_, owners_, c_) {
+  for (const DenseScene::Part& part : parts_) owners_.push_back({part.entity, part.block, part.name});
   if (v_.cols() != n_ || m_.cols() != n_ || p0_.cols() != n_ || d_.size() != n_ || moving_ < 0 || moving_ > n_) {
     throw std::invalid_argument("dense twin: p, v, m, p0 and d must all have N columns, and moving <= N");
   }
@@ -161,12 +163,12 @@ void DenseTwin::step() {
   const WorldView view(p_.data(), v_.data(), m_.data(), p0_.data(), n_, moving);
 
   // R from every entity's React over this twin's own start-of-step state,
-  // with the brute-force terrain queries; R of static particles is zero.
+  // with the brute-force terrain and moving queries; R of static particles is zero.
   Eigen::Matrix3Xd r = Eigen::Matrix3Xd::Zero(3, n_);
   for (const DenseScene::Part& part : parts_) {
     MutableColumns own_r(r.data() + 3 * static_cast<std::ptrdiff_t>(part.block.first), 3, part.block.count);
     own_r.setZero();
-    part.entity->react(StepContext(view, part.block, &terrain_, steps_, t), own_r);
+    part.entity->react(StepContext(view, part.block, &terrain_, steps_, t, &moving_queries_), own_r);
   }
 
   Eigen::Matrix3Xd p_next = p_, v_next = v_;
@@ -210,7 +212,7 @@ void DenseTwin::step() {
   Eigen::Matrix3Xd m_next = m_;
   for (const DenseScene::Part& part : parts_) {
     MutableColumns own_m(m_next.data() + 3 * static_cast<std::ptrdiff_t>(part.block.first), 3, part.block.count);
-    part.entity->remember(StepContext(view, part.block, &terrain_, steps_, t), own_m);
+    part.entity->remember(StepContext(view, part.block, &terrain_, steps_, t, &moving_queries_), own_m);
   }
 
   // Same-size assignments: the storage (which terrain_ reads through p_) stays put.

@@ -12,14 +12,15 @@ FakeContext::FakeContext(const Simulation& sim, int entity)
       moving(sim.moving()),
       step(sim.step_count()),
       time_step(sim.time_step()),
-      terrain_(&sim.terrain_queries()) {
+      terrain_(&sim.terrain_queries()),
+      moving_queries_(&sim.moving_queries()) {
   const ComponentInfo& c = sim.entities().at(entity);
   block = {c.first, c.count};
 }
 
 StepContext FakeContext::context() const {
   const WorldView world(p.data(), v.data(), m.data(), p0.data(), p.cols(), moving);
-  return StepContext(world, block, terrain_, step, time_step);
+  return StepContext(world, block, terrain_, step, time_step, moving_queries_);
 }
 
 Eigen::Matrix3Xd FakeContext::react(Entity& entity) const {

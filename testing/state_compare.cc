@@ -84,7 +84,7 @@ DenseScene dense_scene(Simulation& sim) {
   s.step = sim.step_count();
   for (int e = 0; e < static_cast<int>(sim.entities().size()); ++e) {
     const ComponentInfo& c = sim.entities()[e];
-    s.entities.push_back({&sim.entity_object(e), Block{c.first, c.count}});
+    s.entities.push_back({&sim.entity_object(e), Block{c.first, c.count}, c.name});
   }
   return s;
 }

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sixmat/moving_queries.h"
 #include "sixmat/params.h"
 #include "sixmat/queries.h"
 #include "sixmat/state_view.h"
@@ -67,7 +68,8 @@ struct CollisionFilter {
 
 /// Everything React and Remember may read: the start-of-step state of the
 /// whole world (global indices), the same state of the entity's own block
-/// (local indices) and the kernel's terrain queries.
+/// (local indices), the kernel's terrain queries and its queries over the
+/// moving particles (the last field: plugins built before it never read it).
 struct StepContext {
   WorldView world;                          ///< all particles, global indices
   LocalView own;                            ///< this entity's block, local indices
@@ -75,10 +77,11 @@ struct StepContext {
   const TerrainQueries* terrain = nullptr;  ///< never null during a step
   std::int64_t step = 0;                    ///< steps completed before this one
   double time_step = 0.01;                  ///< t of the model
+  const MovingQueries* moving = nullptr;    ///< never null during a step
 
   StepContext(const WorldView& w, Block b, const TerrainQueries* t, std::int64_t steps_done,
-              double dt)
-      : world(w), own(w, b), block(b), terrain(t), step(steps_done), time_step(dt) {}
+              double dt, const MovingQueries* mq = nullptr)
+      : world(w), own(w, b), block(b), terrain(t), step(steps_done), time_step(dt), moving(mq) {}
 };
 
 /// A line an entity reports for pictures (a sensor beam, say).

@@ -256,6 +256,9 @@ class SIXMAT_API Simulation {
   double max_bond_stretch(int e) const;
   /// The terrain queries of the world's static grid.
   const TerrainQueries& terrain_queries() const;
+  /// The queries over the moving particles at the positions as they are now
+  /// (StepContext::moving); the answers follow the state as it changes.
+  const MovingQueries& moving_queries() const;
 
   /// Time the application spent on its outputs between steps: it shows as
   /// the "output" phase of figures(), apart from the step's own phases.

@@ -60,7 +60,8 @@ Eigen::Matrix3Xd entity_memory(const Simulation& sim, int e = 0);
 Eigen::Vector3d centroid(const Simulation& sim, int e = 0);
 
 /// A StepContext over a copy of a world's state, which a test may edit, with
-/// the world's real terrain grid (the simulation must outlive it). React and
+/// the world's real terrain grid and moving queries (the simulation must
+/// outlive it; the moving queries read the simulation's own positions). React and
 /// Remember are called as the kernel calls them: r zeroed, m_next holding m.
 class FakeContext {
  public:
@@ -79,9 +80,11 @@ class FakeContext {
   /// M of `entity` in this context: m' (3 x n).
   Eigen::Matrix3Xd remember(Entity& entity) const;
   const TerrainQueries& terrain() const { return *terrain_; }
+  const MovingQueries& moving_queries() const { return *moving_queries_; }
 
  private:
   const TerrainQueries* terrain_;
+  const MovingQueries* moving_queries_;
 };
 
 /// Where two states first differ, bit for bit (so -0 differs from +0, and a

@@ -12,7 +12,7 @@ namespace {
 using sixmat::terrains::Shape;
 
 // Nothing may cross the library boundary as an exception
-// (docs/writing_a_plugin.md section 6.5): a bad parameter fills err, anything unexpected is caught here.
+// (docs/writing_a_plugin.md section 6.6): a bad parameter fills err, anything unexpected is caught here.
 sixmat::Terrain* create_terrain(const sixmat::ParamSet& params, sixmat::PluginError& err) noexcept {
   try {
     sixmat::terrains::TerrainConfig config;

@@ -20,7 +20,7 @@ inline DenseScene dense_scene(const World& world) {
   s.time_step = world.settings.time_step;
   s.collide_entities = world.settings.collide_entities;
   s.step = world.step_count;
-  for (const EntitySlot& slot : world.layout.entities) s.entities.push_back({slot.entity.get(), slot.block});
+  for (const EntitySlot& slot : world.layout.entities) s.entities.push_back({slot.entity.get(), slot.block, slot.name});
   return s;
 }
 

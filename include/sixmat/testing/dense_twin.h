@@ -11,9 +11,11 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "sixmat/plugin_api.h"
+#include "sixmat/testing/brute_force_moving.h"
 
 namespace sixmat {
 class Simulation;
@@ -49,6 +51,7 @@ struct DenseScene {
   struct Part {
     Entity* entity = nullptr;
     Block block;
+    std::string name;  ///< the entity's name, for the moving queries
   };
   std::vector<Part> entities;
 };
@@ -95,6 +98,8 @@ class DenseTwin {
   Eigen::VectorXd d_;
   std::int64_t steps_ = 0;
   BruteForceTerrain terrain_;  // scans the static columns of p_ (declared after p_)
+  std::vector<MovingOwner> owners_;
+  BruteForceMoving moving_queries_;  // scans the moving columns of p_, with c_ (declared after both)
 };
 
 /// max over moving i of |p_i - p_dense_i| / max(1, |p_dense_i|) (docs/model.md

@@ -41,7 +41,7 @@ constexpr const char* kRememberValue = "memory (from the plugin's Remember)";
 
 StepContext step_context(const World& world, int e) {
   return StepContext(world.state.view(), world.layout.entities[e].block, &world.grid,
-                     world.step_count, world.settings.time_step);
+                     world.step_count, world.settings.time_step, &world.moving_index);
 }
 
 // --- R: the entities' reactions, from the start-of-step state.
@@ -95,6 +95,7 @@ void remember_entity(World& world, int e) {
 }
 
 void evaluate_reactions(World& world) {
+  world.moving_index.begin_step(world.state, world.layout, world.collisions);
   for_each_entity(world, "React", world.state.r, kReactValue, [&](int e) { react_entity(world, e); });
 }
 
@@ -116,6 +117,8 @@ void evaluate_forces(World& world) {
 }
 
 void evaluate_memory(World& world) {
+  // The methods' stages move p between React and Remember: index it afresh.
+  world.moving_index.begin_step(world.state, world.layout, world.collisions);
   for_each_entity(world, "Remember", world.state.m_next, kRememberValue, [&](int e) { remember_entity(world, e); });
 }
 
@@ -168,6 +171,7 @@ int run_phases_in_pieces(World& world, const RowParts& parts, bool timed, const 
   std::vector<std::uint8_t> finite(pieces.size(), 1);  // a word per piece: no sharing
   std::vector<int> runaway(limits ? pieces.size() : 0, st.moving);  // lowest row per piece
   ContactCandidates& contacts = world.contacts;
+  world.moving_index.begin_step(st, world.layout, world.collisions);
   const bool ahead = contacts.wants_ahead();
   if (ahead) contacts.begin_ahead(static_cast<int>(pieces.size()));
   run_pieces(world, parts, pieces, first_piece, timed, kProfileWeight, [&](int k, const Piece& pc, PhaseLaps& laps) {

@@ -17,6 +17,7 @@
 #include "bonds/bonds.h"
 #include "contacts/collision_rules.h"
 #include "contacts/contacts.h"
+#include "contacts/moving_index.h"
 #include "sixmat/method.h"
 #include "core/profile.h"
 #include "core/settings.h"
@@ -44,6 +45,7 @@ class World {
   CollisionRules collisions;
   TerrainGrid grid;
   ContactCandidates contacts;
+  MovingIndex moving_index;  ///< StepContext::moving, pointed at state by each step
   WorldSettings settings;
   Profile profile;
   std::int64_t step_count = 0;  // steps taken
