@@ -48,10 +48,10 @@ class MovingQueries {
 
   /// Calls visitor, in ascending global index, for every moving particle j
   /// the contact term C of particle i (a global moving index) sums this step
-  /// with a nonzero weight: c_ij = 1 and |p_j - p_i|^2 < 4. The broad phase
-  /// holds each of them among i's candidates (its lists hold more pairs, which
-  /// add exactly zero and depend on when rows were rebuilt, so they are not
-  /// listed). Nothing for an i outside [0, count()).
+  /// with a nonzero weight: c_ij = 1 and 0 < |p_j - p_i|^2 < 4. They are the
+  /// pairs of i's row in this step's broad phase that can act (its rows hold
+  /// more, which add exactly zero and depend on when rows were rebuilt, so
+  /// they are not listed). Nothing for an i outside [0, count()).
   virtual void visit_contact_candidates(int i, MovingVisitor& visitor) const = 0;
 
  protected:

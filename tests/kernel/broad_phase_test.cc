@@ -3,7 +3,8 @@
 // 2 + skin and leaving above 2 + 2 skin. Shuttles meet, part and meet again,
 // so entities enter and leave the grid many times; at every step every pair
 // with c_ij = 1 closer than 2 must be a candidate (the dense c decides), and
-// the kernel must agree with the dense twin to round-off.
+// the kernel must agree with the dense twin to round-off, and the moving
+// queries' contact candidates of each particle be those pairs of its row.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -75,6 +76,11 @@ std::unique_ptr<World> shuttles_world() {
   return builder.build(WorldSettings{});
 }
 
+struct CandidateList final : MovingVisitor {
+  std::vector<int> indices;
+  void visit(const MovingParticle& f) override { indices.push_back(f.index); }
+};
+
 TEST(BroadPhase, EntitiesMeetPartAndMeetAgainWithCompleteLists) {
   auto world = shuttles_world();
   DenseReference dense(*world);
@@ -103,6 +109,20 @@ TEST(BroadPhase, EntitiesMeetPartAndMeetAgainWithCompleteLists) {
       }
     }
     ASSERT_EQ(bad, 0) << "step " << s;
+    // The moving queries' contact candidates are the rows' pairs closer than 2.
+    world->moving_index.begin_step(world->state, world->layout, world->collisions);
+    for (int i = 0; i < moving; ++i) {
+      CandidateList listed;
+      world->moving_index.visit_contact_candidates(i, listed);
+      std::vector<int> in_row;
+      for (const std::uint32_t j : world->contacts.moving_row(i)) {
+        const double r2 = (p.col(j) - p.col(i)).squaredNorm();
+        if (0.0 < r2 && r2 < 4.0 && world->collisions.moving_pair(world->state, i, static_cast<int>(j))) {
+          in_row.push_back(static_cast<int>(j));
+        }
+      }
+      ASSERT_EQ(listed.indices, in_row) << "step " << s << " particle " << i;
+    }
     meetings += close && !were_close;
     were_close = close;
     still_meetings += still_close && !were_still_close;
