@@ -42,7 +42,7 @@ constexpr const char* kRememberValue = "memory (from the plugin's Remember)";
 
 StepContext step_context(const World& world, int e) {
   return StepContext(world.state.view(), world.layout.entities[e].block, &world.grid,
-                     world.step_count, world.settings.time_step);
+                     world.step_count, world.settings.time_step, &world.moving_index);
 }
 
 // --- R: the entities' reactions, from the start-of-step state.
@@ -184,6 +184,7 @@ void remember_entity(World& world, int e) {
 }
 
 void evaluate_reactions(World& world) {
+  world.moving_index.begin_step(world.state, world.layout, world.collisions);
   for_each_entity(world, "React", world.state.r, kReactValue, [&](int e) { react_entity(world, e); });
 }
 
@@ -205,6 +206,8 @@ void evaluate_forces(World& world) {
 }
 
 void evaluate_memory(World& world) {
+  // The methods' stages move p between React and Remember: index it afresh.
+  world.moving_index.begin_step(world.state, world.layout, world.collisions);
   for_each_entity(world, "Remember", world.state.m_next, kRememberValue, [&](int e) { remember_entity(world, e); });
 }
 
@@ -272,6 +275,7 @@ int run_phases_in_pieces(World& world, const RowParts& parts, bool timed, const 
   s.finite.assign(s.pieces.size(), 1);
   s.runaway.assign(limits ? s.pieces.size() : 0, st.moving);
   ContactCandidates& contacts = world.contacts;
+  world.moving_index.begin_step(st, world.layout, world.collisions);
   const bool ahead = contacts.wants_ahead();
   if (ahead) contacts.begin_ahead(static_cast<int>(s.pieces.size()));
   struct Step {
