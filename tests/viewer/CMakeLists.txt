@@ -33,9 +33,14 @@ add_test(NAME viewer.serve_hostile
 set_tests_properties(viewer.serve_hostile PROPERTIES TIMEOUT 120 ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
 # Each test starts its own `sixmat serve` on a free port; two at once would
 # only compete for the two cores.
+# Out of descriptors, UBSan's own checks fail (they need a pipe): that case runs in the plain build only.
+set(SIXMAT_SERVE_LIMITS_FLAGS "")
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  set(SIXMAT_SERVE_LIMITS_FLAGS --sanitized)
+endif()
 add_test(NAME viewer.serve_limits
   COMMAND ${python} ${CMAKE_CURRENT_SOURCE_DIR}/serve_limits_test.py --sixmat $<TARGET_FILE:sixmat>
-          --source ${PROJECT_SOURCE_DIR})
+          --source ${PROJECT_SOURCE_DIR} ${SIXMAT_SERVE_LIMITS_FLAGS})
 set_tests_properties(viewer.serve_limits PROPERTIES TIMEOUT 120 ENVIRONMENT_MODIFICATION "SIXMAT_PLUGIN_PATH=unset:")
 set_tests_properties(viewer.browser_serve viewer.serve_hostile viewer.serve_limits PROPERTIES RESOURCE_LOCK sixmat_serve)
 add_test(NAME viewer.commands

@@ -164,12 +164,19 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--sixmat", required=True)
     ap.add_argument("--source", required=True)
+    ap.add_argument("--sanitized", action="store_true",
+                    help="the program is built with ASan/UBSan: their runtime needs descriptors of its own "
+                         "(UBSan tests memory through a pipe), so the descriptor-limit case is left to the "
+                         "plain build")
     args = ap.parse_args()
     # The Inchworm walks on for as long as it is stepped (the Roller leaves its road).
     pause_clears_queued_steps(args.sixmat, os.path.join(args.source, "worlds", "inchworm_flat.toml"))
     world = os.path.join(args.source, "worlds", "roller_flat.toml")
     slow_pages_lose_their_sockets(args.sixmat, os.environ.get("TMPDIR", "/tmp"))
-    accept_backs_off_at_the_descriptor_limit(args.sixmat, world)
+    if args.sanitized:
+        print("skip  the descriptor limit (a sanitizer build: its runtime cannot check at that limit)")
+    else:
+        accept_backs_off_at_the_descriptor_limit(args.sixmat, world)
     if failures:
         print(f"{len(failures)} failure(s)")
         return 1
