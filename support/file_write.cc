@@ -31,6 +31,20 @@ std::string random_suffix() {
   return buf;
 }
 
+// Opens the folder that holds `file` as the user wrote it (links and all) and
+// puts the file's own name in `leaf`; the caller closes the descriptor.
+int open_folder_of(const std::filesystem::path& file, std::string& leaf) {
+  leaf = file.filename().string();
+  if (leaf.empty() || leaf == "." || leaf == "..") {
+    throw OutputPathError(file.string() + ": names a folder, not a file");
+  }
+  const std::filesystem::path dir =
+      file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
+  const int dirfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dirfd < 0) io_failure(file.string(), "cannot open its folder", errno);
+  return dirfd;
+}
+
 void refuse_special(int dirfd, const std::string& leaf, const std::string& shown) {
   const std::string kind = special_file_kind(dirfd, leaf);
   if (!kind.empty()) {
@@ -106,14 +120,8 @@ void write_file_at(int dirfd, const std::string& leaf, const std::string& shown,
 }
 
 void write_file_durably(const std::filesystem::path& file, std::string_view bytes) {
-  const std::string leaf = file.filename().string();
-  if (leaf.empty() || leaf == "." || leaf == "..") {
-    throw OutputPathError(file.string() + ": names a folder, not a file");
-  }
-  const std::filesystem::path dir =
-      file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-  const int dirfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dirfd < 0) io_failure(file.string(), "cannot open its folder", errno);
+  std::string leaf;
+  const int dirfd = open_folder_of(file, leaf);
   try {
     write_file_at(dirfd, leaf, file.string(), bytes);
   } catch (...) {
@@ -124,14 +132,8 @@ void write_file_durably(const std::filesystem::path& file, std::string_view byte
 }
 
 int open_file_for_writing(const std::filesystem::path& file, bool append) {
-  const std::string leaf = file.filename().string();
-  if (leaf.empty() || leaf == "." || leaf == "..") {
-    throw OutputPathError(file.string() + ": names a folder, not a file");
-  }
-  const std::filesystem::path dir =
-      file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-  const int dirfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dirfd < 0) io_failure(file.string(), "cannot open its folder", errno);
+  std::string leaf;
+  const int dirfd = open_folder_of(file, leaf);
   int fd = -1;
   try {
     refuse_special(dirfd, leaf, file.string());

@@ -2,11 +2,13 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <cstdint>
 #include <algorithm>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
+#include "bounded_read.h"
 #include "plot.h"
 
 namespace sixmat::viz {
@@ -14,6 +16,9 @@ namespace sixmat::viz {
 namespace fs = std::filesystem;
 
 namespace {
+
+// A metrics file read back for its plots: far beyond any a run writes.
+constexpr std::uint64_t kMaxMetricsBytes = 1ull << 30;
 
 /// Splits one CSV line (quotes as metrics_writer writes them).
 std::vector<std::string> split_csv(const std::string& line) {
@@ -49,8 +54,8 @@ int MetricsTable::column(const std::string& name) const {
 }
 
 MetricsTable read_metrics_csv(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read metrics");
+  // Bounded and regular files only (support/bounded_read.h), as every read.
+  std::istringstream in(read_bounded_file(file, kMaxMetricsBytes, "the metrics file"));
   MetricsTable t;
   std::string line;
   long long n = 0;

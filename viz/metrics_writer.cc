@@ -1,11 +1,14 @@
 #include "metrics_writer.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
+#include "file_write.h"
 #include "sixmat/table_sidecar.h"
 
 
@@ -69,9 +72,14 @@ MetricsWriter::MetricsWriter(const std::filesystem::path& file, const Simulation
   }
   wide_.insert(wide_.end(), observables_.begin(), observables_.end());
   columns_ = layout_ == Layout::Wide ? wide_ : std::vector<std::string>{"step", "time", "entity", "name", "value"};
-  out_ = std::fopen(file.c_str(), append ? "ab" : "wb");
-  if (!out_)
-    throw std::runtime_error(file.string() + ": cannot write metrics: " + std::strerror(errno));
+  // Opened as every output is (support/file_write.h): never through a link, never into a FIFO.
+  const int fd = open_file_for_writing(file, append);
+  out_ = ::fdopen(fd, append ? "ab" : "wb");
+  if (!out_) {
+    const int err = errno;
+    ::close(fd);
+    throw std::runtime_error(file.string() + ": cannot write metrics: " + std::strerror(err));
+  }
   if (append) return;
   write_sidecar(sim);
   std::string header;
@@ -107,13 +115,7 @@ void MetricsWriter::write_sidecar(const Simulation& sim) const {
     s.columns.push_back({c, unit});
   }
   const std::filesystem::path f = sidecar_file(file_);
-  std::FILE* out = std::fopen(f.c_str(), "wb");
-  const std::string text = sidecar_json(s);
-  const bool ok = out && std::fwrite(text.data(), 1, text.size(), out) == text.size();
-  if (out && std::fclose(out) != 0 && ok) {
-    throw std::runtime_error(f.string() + ": writing the metrics' sidecar failed: " + std::strerror(errno));
-  }
-  if (!ok) throw std::runtime_error(f.string() + ": cannot write the metrics' sidecar: " + std::strerror(errno));
+  write_file_durably(f, sidecar_json(s));  // whole and atomic, never through a link
 }
 
 void MetricsWriter::write(const Simulation& sim, const TerrainContact* contact) {

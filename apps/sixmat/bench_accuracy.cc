@@ -4,12 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "sixmat/accuracy.h"
 #include "bench.h"
+#include "bounded_read.h"
 #include "bench_charts.h"
 #include "text_fields.h"
 #include "plot.h"
@@ -95,8 +96,8 @@ void write_chart(const std::vector<Row>& rows, double uncertainty, bool behaviou
 
 /// The rows of a CSV this bench wrote (its header as below), for --replot.
 std::vector<Row> read_rows(const std::filesystem::path& csv) {
-  std::ifstream in(csv);
-  if (!in) throw std::runtime_error(csv.string() + ": cannot read");
+  // Bounded and regular files only (support/bounded_read.h), as every read.
+  std::istringstream in(read_bounded_file(csv, kMaxChartCsvBytes, "the bench's CSV"));
   std::string line;
   std::getline(in, line);
   if (line.rfind("method,substeps,h_over_T,", 0) != 0)

@@ -8,11 +8,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "bench.h"
+#include "bounded_read.h"
 #include "bench_charts.h"
 #include "text_fields.h"
 #include "plot.h"
@@ -55,8 +56,8 @@ std::string fmt(const char* format, auto... args) {
 /// The trials of a CSV this bench wrote, for --replot.
 void read_trials(const std::filesystem::path& csv, std::vector<StabilityTrial>& over_t,
                  std::vector<StabilityTrial>& over_h) {
-  std::ifstream in(csv);
-  if (!in) throw std::runtime_error(csv.string() + ": cannot read");
+  // Bounded and regular files only (support/bounded_read.h), as every read.
+  std::istringstream in(read_bounded_file(csv, kMaxChartCsvBytes, "the bench's CSV"));
   std::string line;
   std::getline(in, line);
   if (line != "sweep,method,value,stable,max_stretch,steps_done")

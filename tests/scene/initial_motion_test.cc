@@ -287,7 +287,9 @@ TEST(Jitter, NoTwoSeedCopyPairsShareAStream) {
   for (std::size_t i = 0; i < starts.size(); ++i) {
     for (std::size_t j = 0; j < starts.size(); ++j) {
       // (b - a) / gamma below 1000 (mod 2^64): b is a's state that many draws on.
-      if (i != j) ASSERT_GE((starts[j] - starts[i]) * inverse, 1000u) << i << " " << j;
+      if (i != j) {
+        ASSERT_GE((starts[j] - starts[i]) * inverse, 1000u) << i << " " << j;
+      }
     }
   }
 }
