@@ -35,3 +35,4 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/template_files.cc.new
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/template_files.cc.new ${CMAKE_CURRENT_BINARY_DIR}/template_files.cc COPYONLY)
 add_library(sixmat_template STATIC template/new_plugin.cc ${CMAKE_CURRENT_BINARY_DIR}/template_files.cc)
 target_include_directories(sixmat_template PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/template)
+target_link_libraries(sixmat_template PRIVATE sixmat_support)

@@ -1,9 +1,9 @@
 #include "new_plugin.h"
 
-#include <fstream>
 #include <stdexcept>
 #include <utility>
 
+#include "file_write.h"
 #include "template_files.h"
 
 namespace sixmat::templates {
@@ -71,10 +71,8 @@ std::vector<fs::path> write_plugin_folder(const std::string& name, const fs::pat
   std::vector<fs::path> written;
   for (const TemplateFile& t : template_files()) {
     const fs::path file = dir / target_name(t.name, name);
-    std::ofstream out(file, std::ios::binary);
-    out << replace_all(replace_all(t.text, "@name@", name), "@Name@", class_name(name));
-    out.close();
-    if (!out) throw std::runtime_error(file.string() + ": cannot write the file");
+    // Whole and atomic, never through a link (support/file_write.h).
+    write_file_durably(file, replace_all(replace_all(t.text, "@name@", name), "@Name@", class_name(name)));
     written.push_back(file);
   }
   return written;
